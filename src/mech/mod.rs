@@ -25,6 +25,7 @@
 // the kernels index small fixed arrays by link, body and coordinate, as the equations do
 #![allow(clippy::needless_range_loop)]
 
+pub mod multibody;
 mod dynamics;
 mod hip_control;
 mod impact;

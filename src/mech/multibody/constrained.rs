@@ -1,0 +1,56 @@
+//! Forward dynamics under constraints, with the Lagrange multipliers as the constraint forces
+//! (Featherstone 2008, Sec. 8.1, the KKT system solved by its Schur complement):
+//!
+//! `M q'' + C v + g = tau + J^T l`, `J q'' + J' v = 0`, so
+//! `(J M^-1 J^T) l = -J' v - J q''_free` with `q''_free = M^-1 (tau - C v - g)`, and
+//! `q'' = q''_free + M^-1 J^T l`.
+
+use super::contact::{Constraint, constraint_jacobian, solve_multipliers};
+use super::crba::composite_mass_matrix;
+use super::data::Data;
+use super::dense::{cholesky, cholesky_solve};
+use super::error::{MultibodyError, check_len};
+use super::kinematics::bias_accelerations;
+use super::model::Model;
+use super::rnea::bias_force;
+use crate::real::Real;
+
+/// `q''` (into `data.qdd`) and the multipliers `l` (into `data.lambda[..rows]`, in the order
+/// of `constraints`: a contact's world-axis force on the body, a lock's generalized force)
+/// at `(q, v)` under `tau`. The constraint rows must be independent.
+pub fn constrained_dynamics<'a, T: Real>(
+    model: &Model,
+    data: &'a mut Data<T>,
+    q: &[T],
+    v: &[T],
+    tau: &[T],
+    constraints: &[Constraint],
+) -> Result<(&'a [T], &'a [T]), MultibodyError> {
+    check_len("tau", tau, model.nv)?;
+    let nv = model.nv;
+    bias_force(model, data, q, v)?;
+    composite_mass_matrix(model, data);
+    cholesky(&data.mass, &mut data.chol, nv, "mass matrix")?;
+    bias_accelerations(model, data);
+    let m = constraint_jacobian(model, data, constraints, true)?;
+    for r in 0..nv {
+        data.qdd[r] = tau[r] - data.bias[r];
+    }
+    cholesky_solve(&data.chol, &mut data.qdd, nv);
+    for r in 0..m {
+        let mut s = -data.jdot_v[r];
+        for k in 0..nv {
+            s -= data.jac[r * nv + k] * data.qdd[k];
+        }
+        data.lambda[r] = s;
+    }
+    solve_multipliers(model, data, "constraint matrix J M^-1 J^T")?;
+    for r in 0..m {
+        let l = data.lambda[r];
+        for k in 0..nv {
+            let d = data.minv_jt[r * nv + k] * l;
+            data.qdd[k] += d;
+        }
+    }
+    Ok((&data.qdd, &data.lambda[..m]))
+}

@@ -1,0 +1,47 @@
+//! The impulse solve at an impact (Featherstone 2008, Sec. 11.3; Hurmuzlu & Marghitu 1994):
+//! a set of constraints becomes active at once, plastically. With the impulses `L` of the
+//! constraints, `M (v+ - v-) = J^T L` and `J v+ = 0`, so `(J M^-1 J^T) L = -J v-` and
+//! `v+ = v- + M^-1 J^T L`. The post-impact velocity is the `M`-orthogonal projection of `v-`
+//! onto the constraints' null space, so kinetic energy is never gained.
+
+use super::contact::{Constraint, constraint_jacobian, solve_multipliers};
+use super::crba::composite_mass_matrix;
+use super::data::Data;
+use super::dense::cholesky;
+use super::error::MultibodyError;
+use super::kinematics::forward_kinematics;
+use super::model::Model;
+use crate::real::{Real, c};
+
+/// `v+` (into `data.v_post`) and the impulses `L` (into `data.lambda[..rows]`, in the order
+/// of `constraints`) at configuration `q` from pre-impact velocity `v_minus`.
+pub fn impulse_solve<'a, T: Real>(
+    model: &Model,
+    data: &'a mut Data<T>,
+    q: &[T],
+    v_minus: &[T],
+    constraints: &[Constraint],
+) -> Result<(&'a [T], &'a [T]), MultibodyError> {
+    let nv = model.nv;
+    forward_kinematics(model, data, q, v_minus)?;
+    composite_mass_matrix(model, data);
+    cholesky(&data.mass, &mut data.chol, nv, "mass matrix")?;
+    let m = constraint_jacobian(model, data, constraints, false)?;
+    for r in 0..m {
+        let mut s = c::<T>(0.0);
+        for k in 0..nv {
+            s += data.jac[r * nv + k] * v_minus[k];
+        }
+        data.lambda[r] = -s;
+    }
+    solve_multipliers(model, data, "constraint matrix J M^-1 J^T")?;
+    data.v_post.copy_from_slice(v_minus);
+    for r in 0..m {
+        let l = data.lambda[r];
+        for k in 0..nv {
+            let d = data.minv_jt[r * nv + k] * l;
+            data.v_post[k] += d;
+        }
+    }
+    Ok((&data.v_post, &data.lambda[..m]))
+}

@@ -1,0 +1,100 @@
+//! The general multibody core: a kinematic tree of rigid bodies and the algorithms of
+//! Featherstone's "Rigid Body Dynamics Algorithms" (Springer 2008) on it, in the spirit of
+//! RigidBodyDynamics.jl and Pinocchio.
+//!
+//! - A constant [`Model`]: bodies (mass, mass centre, inertia) on joints ([`JointKind`]:
+//!   revolute, prismatic, planar floating 3-DOF, spatial floating 6-DOF with a quaternion),
+//!   numbered parents first, with contacts (foot arcs or points on the ground).
+//! - A [`Data`] workspace allocated once per model and scalar type; the algorithms write into
+//!   it and allocate nothing.
+//! - Free functions named for the book: [`forward_kinematics`] and point kinematics (ch. 4),
+//!   [`inverse_dynamics`] (RNEA, ch. 5), [`mass_matrix`] (CRBA, ch. 6),
+//!   [`forward_dynamics`] (ABA, ch. 7) and [`forward_dynamics_crba`] (CRBA + Cholesky),
+//!   [`constrained_dynamics`] (ch. 8, multipliers as contact forces), [`impulse_solve`]
+//!   (ch. 11, plastic impacts), energy and momentum (ch. 2).
+//! - Every algorithm is generic over the scalar ([`Real`](crate::real::Real)): on dual
+//!   numbers it returns exact derivatives.
+//!
+//! # One design for planar and spatial trees
+//! Everything is spatial algebra in 6-vectors; a planar model is the restriction in which
+//! every joint keeps its body in the world's x-y plane (revolute joints about z, prismatic
+//! joints and [`JointKind::Planar`] in x-y) and contacts constrain the x and y rows only
+//! ([`ContactRows::Planar`]). The alternative, a `Space` trait with planar 3-vectors and
+//! spatial 6-vectors, would give every kernel two instantiations to test and keep equal; with
+//! the restriction there is one kernel, the planar results are the spatial ones (the
+//! out-of-plane terms are exact zeros), and the 3-D walker and the human need nothing new.
+//! The price is speed on planar trees (6-vectors where 3 would do; `benches/multibody.rs`
+//! measures it), which is why the pair-formula kernel of [`super::pairs`] stays as the fast
+//! path for today's planar walkers, tested equal to this core.
+//!
+//! # Notation
+//! | symbol | meaning |
+//! | --- | --- |
+//! | `q`, `v`, `a` | configuration (`nq`), velocity and acceleration (`nv`); `q' = v` except for floating joints |
+//! | `i`, `lambda(i)` | a body and its parent (body `i` hangs on joint `i`) |
+//! | `X = (E, r)` | Plücker transform from frame A to frame B: `E` takes A axes to B axes, `r` is B's origin in A |
+//! | `iX_lambda`, `iX_0` | parent to body, world to body (`Data::x_up`, `Data::x_world`) |
+//! | `(w; v_o)` | a motion 6-vector: angular part, linear part at the frame's origin |
+//! | `(n; f)` | a force 6-vector: moment about the frame's origin, force |
+//! | `S`, `v_J`, `c_J` | joint motion subspace, joint velocity `S q'`, its velocity-product term |
+//! | `I`, `I^c`, `I^A` | body, composite and articulated inertias |
+//! | `M`, `C v + g` | mass matrix and bias (`tau = M a + C v + g`) |
+//! | `J`, `J' v`, `l` | constraint Jacobian, its velocity-product term, the multipliers |
+
+#![allow(non_snake_case)]
+
+mod aba;
+mod constrained;
+mod contact;
+mod crba;
+mod data;
+mod dense;
+mod energy;
+mod error;
+mod impulse;
+mod joint;
+mod kinematics;
+mod legged;
+mod model;
+mod rnea;
+pub mod spatial;
+
+pub use aba::forward_dynamics;
+pub use constrained::constrained_dynamics;
+pub use contact::{Constraint, constraint_jacobian, constraint_rows, contact_point};
+pub use crba::{forward_dynamics_crba, mass_matrix};
+pub use data::Data;
+pub use dense::{cholesky, cholesky_solve};
+pub use energy::{
+    angular_momentum_about, body_com, centre_of_mass, energy, kinetic_energy, momentum, potential_energy,
+};
+pub use error::MultibodyError;
+pub use impulse::impulse_solve;
+pub use joint::{JointKind, JointState, joint_state};
+pub use kinematics::{
+    angular_acceleration, angular_velocity, bias_accelerations, configuration_rate, forward_kinematics,
+    point_acceleration, point_jacobian, point_position, point_velocity,
+};
+pub use legged::{LeggedTree, LeggedTreeError};
+pub use model::{Body, Contact, ContactRows, Joint, Model, TreeError};
+pub use rnea::{bias_force, force_at_point, inverse_dynamics};
+
+use crate::real::Real;
+
+/// [`inverse_dynamics`] into a new vector (allocates a workspace).
+pub fn inverse_dynamics_vec<T: Real>(model: &Model, q: &[T], v: &[T], a: &[T]) -> Result<Vec<T>, MultibodyError> {
+    let mut d = Data::new(model);
+    Ok(inverse_dynamics(model, &mut d, q, v, a, None)?.to_vec())
+}
+
+/// [`mass_matrix`] into a new row-major vector (allocates a workspace).
+pub fn mass_matrix_vec<T: Real>(model: &Model, q: &[T]) -> Result<Vec<T>, MultibodyError> {
+    let mut d = Data::new(model);
+    Ok(mass_matrix(model, &mut d, q)?.to_vec())
+}
+
+/// [`forward_dynamics`] into a new vector (allocates a workspace).
+pub fn forward_dynamics_vec<T: Real>(model: &Model, q: &[T], v: &[T], tau: &[T]) -> Result<Vec<T>, MultibodyError> {
+    let mut d = Data::new(model);
+    Ok(forward_dynamics(model, &mut d, q, v, tau, None)?.to_vec())
+}
