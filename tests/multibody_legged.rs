@@ -32,6 +32,17 @@ fn assert_close(what: &str, name: &str, a: f64, b: f64, scale: f64) {
     assert!((a - b).abs() <= TOL_KERNEL * (1.0 + scale), "{name} {what}: core {a} vs kernel {b}");
 }
 
+/// Quantities found by a solve with the mass matrix (accelerations, forces, post-impact
+/// rates) agree to the tolerance times the matrix's conditioning, estimated by the ratio of
+/// its largest to its smallest diagonal entry (1e6 for the simplest walker's foot mass 1e-6
+/// of the hip's: Golub & Van Loan, Sec. 2.6, forward error <= condition x backward error).
+fn assert_solved(what: &str, name: &str, a: f64, b: f64, scale: f64, kappa: f64) {
+    assert!(
+        (a - b).abs() <= TOL_KERNEL * kappa * (1.0 + scale),
+        "{name} {what}: core {a} vs kernel {b} (conditioning {kappa:e})"
+    );
+}
+
 /// The walker state with every locked coordinate moving with its master, as in the phase.
 fn in_phase<const N: usize>(model: &Model, phase: usize, x: &[f64; N]) -> [f64; N] {
     let n = model.n;
@@ -46,7 +57,9 @@ fn in_phase<const N: usize>(model: &Model, phase: usize, x: &[f64; N]) -> [f64; 
 
 /// The walker angle rate of each link from the tree's body angular velocities (`-w_z`).
 fn link_rates(tree: &LeggedTree, data: &Data<f64>) -> [f64; MAX_LINKS] {
-    std::array::from_fn(|k| if k < tree.legged.nl() { -angular_velocity(data, tree.body_of_link[k])[2] } else { 0.0 })
+    std::array::from_fn(|k| {
+        if k < tree.legged.nl() { -angular_velocity(data, tree.body_of_link[k])[2] } else { 0.0 }
+    })
 }
 
 /// The applied generalized forces of the walker (torso PD, hip law) on the link angles, as
@@ -82,6 +95,9 @@ fn check<const N: usize>(name: &str, model: &Model) {
             let mo = mech::motion(model, phase, &x);
             let coord_of = &model.phases[phase].coord_of;
             let scale = mk.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+            let diag: Vec<f64> = (0..n).filter(|&r| model.is_free(phase, r)).map(|r| mk[r][r]).collect();
+            let kappa = diag.iter().fold(0.0f64, |a, &v| a.max(v))
+                / diag.iter().fold(f64::INFINITY, |a, &v| a.min(v));
             for r in (0..n).filter(|&r| model.is_free(phase, r)) {
                 for s in (0..n).filter(|&s| model.is_free(phase, s)) {
                     assert_close(&format!("phase {phase} M[{r}][{s}]"), name, m[r][s], mk[r][s], scale);
@@ -89,7 +105,13 @@ fn check<const N: usize>(name: &str, model: &Model) {
                 // the kernel's h from its own equations: h = M q'' - Q
                 let q_r: f64 = (0..model.nl()).filter(|&k| coord_of[k] == r).map(|k| mo.q_link[k]).sum();
                 let hk = (0..n).map(|s| mk[r][s] * mo.acc[s]).sum::<f64>() - q_r;
-                assert_close(&format!("phase {phase} h[{r}]"), name, h[r], hk, scale * (1.0 + x.iter().map(|a| a * a).sum::<f64>()));
+                assert_close(
+                    &format!("phase {phase} h[{r}]"),
+                    name,
+                    h[r],
+                    hk,
+                    scale * (1.0 + x.iter().map(|a| a * a).sum::<f64>()),
+                );
             }
             // energy
             tree.configuration(&x, &mut q);
@@ -108,10 +130,24 @@ fn check<const N: usize>(name: &str, model: &Model) {
             for k in 0..model.nl() {
                 let a = -angular_acceleration(&d, tree.body_of_link[k])[2];
                 let ak = mo.acc[coord_of[k]];
-                assert_close(&format!("phase {phase} link {k} acceleration"), name, a, ak, ak.abs() + scale);
+                assert_solved(
+                    &format!("phase {phase} link {k} acceleration"),
+                    name,
+                    a,
+                    ak,
+                    ak.abs() + scale,
+                    kappa,
+                );
             }
             for j in 0..2 {
-                assert_close(&format!("phase {phase} ground force {j}"), name, force[j], gk[j], gk[j].abs());
+                assert_solved(
+                    &format!("phase {phase} ground force {j}"),
+                    name,
+                    force[j],
+                    gk[j],
+                    gk[j].abs(),
+                    kappa,
+                );
             }
             // heel strike: the swing foot's contact becomes active, the stance foot's is
             // released, the knees lock through the impact; the legs swap labels after
@@ -124,15 +160,36 @@ fn check<const N: usize>(name: &str, model: &Model) {
             let rates = link_rates(&tree, &d);
             for c in 0..n {
                 let old = model.swap[model.rep[c]];
-                assert_close(&format!("phase {phase} heel strike rate {c}"), name, rates[old], post[n + c], post[n + c].abs());
+                assert_solved(
+                    &format!("phase {phase} heel strike rate {c}"),
+                    name,
+                    rates[old],
+                    post[n + c],
+                    post[n + c].abs(),
+                    kappa,
+                );
             }
             for j in 0..2 {
-                assert_close(&format!("phase {phase} heel strike impulse {j}"), name, lambda[j], imp.impulse[j], imp.impulse[j].abs());
+                assert_solved(
+                    &format!("phase {phase} heel strike impulse {j}"),
+                    name,
+                    lambda[j],
+                    imp.impulse[j],
+                    imp.impulse[j].abs(),
+                    kappa,
+                );
             }
             let stance = &tree.model.contacts[tree.stance_contact];
             let vc = point_velocity(&d, stance.body, stance.centre);
             let vn = vc[0] * stance.normal[0] + vc[1] * stance.normal[1];
-            assert_close("trailing foot normal velocity", name, vn, imp.trailing_normal_velocity, vn.abs());
+            assert_solved(
+                "trailing foot normal velocity",
+                name,
+                vn,
+                imp.trailing_normal_velocity,
+                vn.abs(),
+                kappa,
+            );
         }
         // knee strike: the swing knee locks, the stance foot stays
         if model.knees.is_some() {
@@ -147,7 +204,13 @@ fn check<const N: usize>(name: &str, model: &Model) {
             forward_kinematics(&tree.model, &mut d, &q, &vp).unwrap();
             let rates = link_rates(&tree, &d);
             for c in 0..n {
-                assert_close(&format!("knee strike rate {c}"), name, rates[model.rep[c]], post[n + c], post[n + c].abs());
+                assert_close(
+                    &format!("knee strike rate {c}"),
+                    name,
+                    rates[model.rep[c]],
+                    post[n + c],
+                    post[n + c].abs(),
+                );
             }
             // the stop's impulse on the shank's absolute angle is minus the lock's impulse on
             // the knee's relative angle -(th_shank - th_thigh)
@@ -192,14 +255,16 @@ fn compass_tree_equals_the_closed_form() {
         tree.configuration(&x, &mut q);
         tree.velocity(0, &x, &mut v);
         let tau = vec![0.0; tree.model.nv];
-        constrained_dynamics(&tree.model, &mut d, &q, &v, &tau, &[Constraint::Contact(tree.stance_contact)]).unwrap();
+        constrained_dynamics(&tree.model, &mut d, &q, &v, &tau, &[Constraint::Contact(tree.stance_contact)])
+            .unwrap();
         let f = closed.field(0, &x);
         for k in 0..2 {
             let a = -angular_acceleration(&d, tree.body_of_link[k])[2];
             assert_close(&format!("acceleration {k}"), "compass", a, f[2 + k], f[2 + k].abs());
         }
         let post = closed.reset(0, 0, &x);
-        let (vp, _) = impulse_solve(&tree.model, &mut d, &q, &v, &[Constraint::Contact(tree.swing_contact)]).unwrap();
+        let (vp, _) =
+            impulse_solve(&tree.model, &mut d, &q, &v, &[Constraint::Contact(tree.swing_contact)]).unwrap();
         let vp = vp.to_vec();
         forward_kinematics(&tree.model, &mut d, &q, &vp).unwrap();
         let rates = link_rates(&tree, &d);

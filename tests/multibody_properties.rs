@@ -9,10 +9,10 @@ use ambler::mech::multibody::spatial::{add, cross, lift, scale as scale3};
 use ambler::mech::multibody::{
     self as mb, Constraint, Data, JointKind, Model, angular_momentum_about, angular_velocity, bias_force,
     configuration_rate, constrained_dynamics, contact_point, energy, forward_dynamics, forward_dynamics_crba,
-    forward_kinematics, impulse_solve, inverse_dynamics, kinetic_energy, mass_matrix, momentum, point_jacobian,
-    point_position, point_velocity, potential_energy,
+    forward_kinematics, impulse_solve, inverse_dynamics, kinetic_energy, mass_matrix, momentum,
+    point_jacobian, point_position, point_velocity, potential_energy,
 };
-use num_dual::{Dual64, DualNum, HyperDual64};
+use num_dual::{Dual64, HyperDual64};
 use proptest::prelude::*;
 use random_tree::{Rng, Root, random_q, random_tree, random_v, scale};
 
@@ -26,7 +26,7 @@ const TOL_FD: f64 = 1e-10;
 const TOL_CONSTRAINT: f64 = 1e-9;
 
 fn config() -> ProptestConfig {
-    ProptestConfig { cases: 48, ..ProptestConfig::default() }
+    ProptestConfig { cases: 96, ..ProptestConfig::default() }
 }
 
 fn close(what: &str, a: &[f64], b: &[f64], tol: f64) {
@@ -57,8 +57,10 @@ fn kinetic_energy_by_bodies<T: ambler::real::Real>(model: &Model, data: &Data<T>
         let vc = point_velocity(data, i, b.com);
         // angular velocity in body axes
         let w = data.vel[i].ang;
-        let iw: [T; 3] = std::array::from_fn(|r| (0..3).fold(T::from(0.0), |s, k| s + w[k] * b.inertia_com[r][k]));
-        t += (vc[0] * vc[0] + vc[1] * vc[1] + vc[2] * vc[2]) * (0.5 * b.mass) + (w[0] * iw[0] + w[1] * iw[1] + w[2] * iw[2]) * 0.5;
+        let iw: [T; 3] =
+            std::array::from_fn(|r| (0..3).fold(T::from(0.0), |s, k| s + w[k] * b.inertia_com[r][k]));
+        t += (vc[0] * vc[0] + vc[1] * vc[1] + vc[2] * vc[2]) * (0.5 * b.mass)
+            + (w[0] * iw[0] + w[1] * iw[1] + w[2] * iw[2]) * 0.5;
     }
     t
 }
@@ -202,7 +204,10 @@ proptest! {
         let mut d = Data::<f64>::new(&model);
         // a state that satisfies the constraints at velocity level: project v0
         let v = impulse_solve(&model, &mut d, &q, &v0, &constraints).unwrap().0.to_vec();
-        let tau = random_v(nv, &mut rng, 5.0);
+        // joint forces, the floating base unactuated (so only gravity and the contact act
+        // on the tree from outside)
+        let mut tau = random_v(nv, &mut rng, 5.0);
+        tau[..root_nv].fill(0.0);
         let (qdd, lambda) = constrained_dynamics(&model, &mut d, &q, &v, &tau, &constraints).unwrap();
         let (qdd, lambda) = (qdd.to_vec(), lambda.to_vec());
         let rows = d.rows;
@@ -285,9 +290,9 @@ fn wrong_sizes_and_bad_constraints_are_errors_not_panics() {
     let model = random_tree(7, 4, false, Root::Floating);
     let mut d = Data::<f64>::new(&model);
     let q = model.neutral();
-    let e = inverse_dynamics(&model, &mut d, &q[..3], &[0.0; 2], &[0.0; 2], None).unwrap_err();
-    assert!(e.to_string().contains("q has 3 entries, the model needs"), "{e}");
     let v = vec![0.0; model.nv];
+    let e = inverse_dynamics(&model, &mut d, &q[..3], &v, &v, None).unwrap_err();
+    assert!(e.to_string().contains("q has 3 entries, the model needs"), "{e}");
     let e = impulse_solve(&model, &mut d, &q, &v, &[Constraint::Contact(5)]).unwrap_err();
     assert!(e.to_string().contains("contact 5 does not exist"), "{e}");
     // two locks on the same coordinate: J M^-1 J^T is singular

@@ -25,13 +25,13 @@
 // the kernels index small fixed arrays by link, body and coordinate, as the equations do
 #![allow(clippy::needless_range_loop)]
 
-pub mod multibody;
 mod dynamics;
 mod hip_control;
 mod impact;
 mod kinematics;
 mod linalg;
 mod model;
+pub mod multibody;
 mod pairs;
 mod pushoff;
 mod trig;

@@ -3,9 +3,9 @@
 //! to 12 bodies.
 #![allow(dead_code)]
 
+use ambler::mech::multibody::spatial::Transform;
 use ambler::mech::multibody::spatial::{M3, mat_mul, rotation_about, transpose};
 use ambler::mech::multibody::{Contact, ContactRows, Joint, JointKind, Model};
-use ambler::mech::multibody::spatial::Transform;
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a small seeded generator.
 pub struct Rng(pub u64);
@@ -85,7 +85,10 @@ pub fn random_tree(seed: u64, nb: usize, planar: bool, root: Root) -> Model {
             }
         };
         let placement = if planar {
-            Transform { rot: rotation_about([0.0, 0.0, 1.0], rng.uniform(-3.0, 3.0)), trans: [rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0.0] }
+            Transform {
+                rot: rotation_about([0.0, 0.0, 1.0], rng.uniform(-3.0, 3.0)),
+                trans: [rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0.0],
+            }
         } else {
             Transform {
                 rot: rotation_about(rng.unit3(), rng.uniform(-3.0, 3.0)),
@@ -102,7 +105,8 @@ pub fn random_tree(seed: u64, nb: usize, planar: bool, root: Root) -> Model {
         m.add_body(parent, Joint { kind, placement }, &format!("body {i}"), mass, com, inertia).unwrap();
     }
     let body = rng.below(nb);
-    let centre = [rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), if planar { 0.0 } else { rng.uniform(-0.5, 0.5) }];
+    let centre =
+        [rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), if planar { 0.0 } else { rng.uniform(-0.5, 0.5) }];
     let normal = if planar {
         let a = rng.uniform(-0.3, 0.3);
         [a.sin(), a.cos(), 0.0]
@@ -110,7 +114,8 @@ pub fn random_tree(seed: u64, nb: usize, planar: bool, root: Root) -> Model {
         rng.unit3()
     };
     let rows = if planar { ContactRows::Planar } else { ContactRows::Spatial };
-    m.add_contact(Contact { name: "foot".into(), body, centre, radius: rng.uniform(0.0, 0.4), normal, rows }).unwrap();
+    m.add_contact(Contact { name: "foot".into(), body, centre, radius: rng.uniform(0.0, 0.4), normal, rows })
+        .unwrap();
     m
 }
 
@@ -125,7 +130,12 @@ pub fn random_q(model: &Model, rng: &mut Rng) -> Vec<f64> {
                 for k in 0..3 {
                     q[s + k] = rng.uniform(-1.0, 1.0);
                 }
-                let qt = [rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)];
+                let qt = [
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                ];
                 let n = qt.iter().map(|x| x * x).sum::<f64>().sqrt();
                 for k in 0..4 {
                     q[s + 3 + k] = qt[k] / n;

@@ -32,7 +32,9 @@ fn congruence<T: Real>(x: &M6<T>, a: &M6<T>) -> M6<T> {
             ax[i][j] = (1..6).fold(a[i][0] * x[0][j], |s, k| s + a[i][k] * x[k][j]);
         }
     }
-    std::array::from_fn(|i| std::array::from_fn(|j| (1..6).fold(x[0][i] * ax[0][j], |s, k| s + x[k][i] * ax[k][j])))
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| (1..6).fold(x[0][i] * ax[0][j], |s, k| s + x[k][i] * ax[k][j]))
+    })
 }
 
 /// The accelerations `q''` for generalized forces `tau` at `(q, v)` (and optional external

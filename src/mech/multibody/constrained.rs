@@ -10,14 +10,15 @@ use super::crba::composite_mass_matrix;
 use super::data::Data;
 use super::dense::{cholesky, cholesky_solve};
 use super::error::{MultibodyError, check_len};
-use super::kinematics::bias_accelerations;
+use super::kinematics::{bias_accelerations, body_accelerations};
 use super::model::Model;
 use super::rnea::bias_force;
 use crate::real::Real;
 
 /// `q''` (into `data.qdd`) and the multipliers `l` (into `data.lambda[..rows]`, in the order
 /// of `constraints`: a contact's world-axis force on the body, a lock's generalized force)
-/// at `(q, v)` under `tau`. The constraint rows must be independent.
+/// at `(q, v)` under `tau`, and the body accelerations (no gravity) into `data.acc`. The
+/// constraint rows must be independent.
 pub fn constrained_dynamics<'a, T: Real>(
     model: &Model,
     data: &'a mut Data<T>,
@@ -52,5 +53,9 @@ pub fn constrained_dynamics<'a, T: Real>(
             data.qdd[k] += d;
         }
     }
+    let qdd = std::mem::take(&mut data.qdd);
+    let r = body_accelerations(model, data, &qdd);
+    data.qdd = qdd;
+    r?;
     Ok((&data.qdd, &data.lambda[..m]))
 }

@@ -52,9 +52,11 @@ pub fn constraint_jacobian<T: Real>(
     let rows: usize = constraints
         .iter()
         .map(|k| match k {
-            Constraint::Contact(i) if *i >= model.contacts.len() => {
-                Err(MultibodyError::NoSuchConstraint { what: "contact", index: *i, count: model.contacts.len() })
-            }
+            Constraint::Contact(i) if *i >= model.contacts.len() => Err(MultibodyError::NoSuchConstraint {
+                what: "contact",
+                index: *i,
+                count: model.contacts.len(),
+            }),
             Constraint::Lock(i) if *i >= nv => {
                 Err(MultibodyError::NoSuchConstraint { what: "velocity coordinate", index: *i, count: nv })
             }
@@ -82,7 +84,10 @@ pub fn constraint_jacobian<T: Real>(
                     }
                 }
                 if with_jdot_v {
-                    let acc = add(point_acceleration(data, ct.body, ct.centre), cross(angular_acceleration(data, ct.body), r));
+                    let acc = add(
+                        point_acceleration(data, ct.body, ct.centre),
+                        cross(angular_acceleration(data, ct.body), r),
+                    );
                     data.jdot_v[row..row + n].copy_from_slice(&acc[..n]);
                 }
                 row += n;
@@ -100,7 +105,11 @@ pub fn constraint_jacobian<T: Real>(
 /// With the mass matrix factored in `data.chol`, `J` in `data.jac` and the right-hand side
 /// `b` in `data.lambda`, solve `(J M^-1 J^T) l = b` for `l` (into `data.lambda`) and leave
 /// `M^-1 J^T` in `data.minv_jt`.
-pub(crate) fn solve_multipliers<T: Real>(model: &Model, data: &mut Data<T>, what: &'static str) -> Result<(), MultibodyError> {
+pub(crate) fn solve_multipliers<T: Real>(
+    model: &Model,
+    data: &mut Data<T>,
+    what: &'static str,
+) -> Result<(), MultibodyError> {
     let (nv, m) = (model.nv, data.rows);
     for r in 0..m {
         let row = &mut data.minv_jt[r * nv..(r + 1) * nv];

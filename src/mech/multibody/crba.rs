@@ -11,7 +11,11 @@ use super::rnea::bias_force;
 use crate::real::{Real, c};
 
 /// `M(q)` into `data.mass` (row-major, full), after the kinematics at `q`.
-pub fn mass_matrix<'a, T: Real>(model: &Model, data: &'a mut Data<T>, q: &[T]) -> Result<&'a [T], MultibodyError> {
+pub fn mass_matrix<'a, T: Real>(
+    model: &Model,
+    data: &'a mut Data<T>,
+    q: &[T],
+) -> Result<&'a [T], MultibodyError> {
     data.tmp.fill(c(0.0));
     let zero = std::mem::take(&mut data.tmp);
     let r = forward_kinematics(model, data, q, &zero);

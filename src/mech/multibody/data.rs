@@ -63,7 +63,12 @@ impl<T: Real> Data<T> {
         let nv = model.nv;
         let max_rows = model.contacts.iter().map(|k| k.rows.count()).sum::<usize>() + nv;
         let z = c::<T>(0.0);
-        let js = JointState { x: Transform::identity(), s: [Motion::zero(); 6], vj: Motion::zero(), cj: Motion::zero() };
+        let js = JointState {
+            x: Transform::identity(),
+            s: [Motion::zero(); 6],
+            vj: Motion::zero(),
+            cj: Motion::zero(),
+        };
         Data {
             joint: vec![js; nb],
             x_up: vec![Transform::identity(); nb],

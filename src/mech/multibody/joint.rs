@@ -73,7 +73,13 @@ pub fn joint_state<T: Real>(kind: &JointKind, q: &[T], v: &[T]) -> JointState<T>
         JointKind::Prismatic { axis } => {
             let a: V3<T> = lift(axis);
             s[0] = Motion { ang: [c(0.0); 3], lin: a };
-            (Transform { rot: super::spatial::identity3(), trans: [a[0] * q[0], a[1] * q[0], a[2] * q[0]] }, z)
+            (
+                Transform {
+                    rot: super::spatial::identity3(),
+                    trans: [a[0] * q[0], a[1] * q[0], a[2] * q[0]],
+                },
+                z,
+            )
         }
         JointKind::Planar => {
             let e = rotation_about([c(0.0), c(0.0), c(1.0)], q[2]);
@@ -81,10 +87,14 @@ pub fn joint_state<T: Real>(kind: &JointKind, q: &[T], v: &[T]) -> JointState<T>
             s[0].lin = [e[0][0], e[1][0], e[2][0]];
             s[1].lin = [e[0][1], e[1][1], e[2][1]];
             s[2] = unit(true, 2);
-            let lin = [s[0].lin[0] * v[0] + s[1].lin[0] * v[1], s[0].lin[1] * v[0] + s[1].lin[1] * v[1], c(0.0)];
+            let lin =
+                [s[0].lin[0] * v[0] + s[1].lin[0] * v[1], s[0].lin[1] * v[0] + s[1].lin[1] * v[1], c(0.0)];
             let w = [c(0.0), c(0.0), v[2]];
             // d/dt (E p') = -w x (E p') in body axes
-            (Transform { rot: e, trans: [q[0], q[1], c(0.0)] }, Motion { ang: [c(0.0); 3], lin: cross(lin, w) })
+            (
+                Transform { rot: e, trans: [q[0], q[1], c(0.0)] },
+                Motion { ang: [c(0.0); 3], lin: cross(lin, w) },
+            )
         }
         JointKind::Floating => {
             for k in 0..3 {

@@ -99,6 +99,30 @@ pub fn bias_accelerations<T: Real>(model: &Model, data: &mut Data<T>) {
     }
 }
 
+/// True body accelerations `a_i = iX_lambda a_lambda + S_i q_i'' + c_J + v_i x v_J` (no
+/// gravity) for joint accelerations `qdd` into `data.acc`, after [`forward_kinematics`].
+/// (RNEA and ABA leave `a_i - a_g` there instead: gravity as a base acceleration.)
+pub fn body_accelerations<T: Real>(
+    model: &Model,
+    data: &mut Data<T>,
+    qdd: &[T],
+) -> Result<(), MultibodyError> {
+    check_len("qdd", qdd, model.nv)?;
+    for i in 0..model.nb() {
+        let js = &data.joint[i];
+        let vs = model.v_start[i];
+        let mut own = js.cj.add(&data.vel[i].cross_motion(&js.vj));
+        for k in 0..model.joints[i].kind.nv() {
+            own = own.add(&js.s[k].scale(qdd[vs + k]));
+        }
+        data.acc[i] = match model.parent[i] {
+            Some(p) => data.x_up[i].apply_motion(&data.acc[p]).add(&own),
+            None => own,
+        };
+    }
+    Ok(())
+}
+
 /// The classical acceleration of a body point from the body's spatial acceleration in
 /// `data.acc` (world axes): `E^T (a_o + al x p + w x (v_o + w x p))` (Featherstone 2008,
 /// Sec. 2.11).
@@ -115,7 +139,12 @@ pub fn angular_acceleration<T: Real>(data: &Data<T>, body: usize) -> V3<T> {
 }
 
 /// The configuration rate `q'` for velocity `v` (equal to `v` except for floating joints).
-pub fn configuration_rate<T: Real>(model: &Model, q: &[T], v: &[T], out: &mut [T]) -> Result<(), MultibodyError> {
+pub fn configuration_rate<T: Real>(
+    model: &Model,
+    q: &[T],
+    v: &[T],
+    out: &mut [T],
+) -> Result<(), MultibodyError> {
     check_len("q", q, model.nq)?;
     check_len("v", v, model.nv)?;
     check_len("q rate", out, model.nq)?;

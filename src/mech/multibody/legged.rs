@@ -17,7 +17,7 @@ use super::data::Data;
 use super::error::MultibodyError;
 use super::joint::JointKind;
 use super::model::{Contact, ContactRows, Joint, Model, TreeError};
-use super::spatial::{Inertia, Transform, skew, mat_mul};
+use super::spatial::{Inertia, Transform, mat_mul, skew};
 use super::{bias_force, mass_matrix};
 use crate::mech::{MAX_COORDS, MAX_LINKS, Model as LeggedModel, Point};
 use crate::real::{Real, c};
@@ -81,16 +81,28 @@ impl LeggedTree {
             .collect();
         let ancestors: Vec<Vec<usize>> = (0..nl).map(|k| path(&joint_pt[k], nl, k)).collect();
         if legged.root != 0 || !ancestors[0].is_empty() {
-            return Err(LeggedTreeError::NotATree { link: 0, name: name(0), reason: "the stance link must be link 0, at the arc centre" });
+            return Err(LeggedTreeError::NotATree {
+                link: 0,
+                name: name(0),
+                reason: "the stance link must be link 0, at the arc centre",
+            });
         }
         let mut parent_link = vec![None; nl];
         for k in 1..nl {
             // the deepest ancestor: the one with the most ancestors of its own
             let p = ancestors[k].iter().copied().max_by_key(|&j| ancestors[j].len()).ok_or(
-                LeggedTreeError::NotATree { link: k, name: name(k), reason: "it is not connected to the stance link" },
+                LeggedTreeError::NotATree {
+                    link: k,
+                    name: name(k),
+                    reason: "it is not connected to the stance link",
+                },
             )?;
             if ancestors[p].len() + 1 != ancestors[k].len() {
-                return Err(LeggedTreeError::NotATree { link: k, name: name(k), reason: "its path is not a chain" });
+                return Err(LeggedTreeError::NotATree {
+                    link: k,
+                    name: name(k),
+                    reason: "its path is not a chain",
+                });
             }
             parent_link[k] = Some(p);
         }
@@ -123,7 +135,10 @@ impl LeggedTree {
                     })?;
                     (
                         Some(body_of_link[p]),
-                        Joint { kind: JointKind::Revolute { axis: [0.0, 0.0, 1.0] }, placement: Transform::translation(r) },
+                        Joint {
+                            kind: JointKind::Revolute { axis: [0.0, 0.0, 1.0] },
+                            placement: Transform::translation(r),
+                        },
                     )
                 }
             };
@@ -243,7 +258,8 @@ impl LeggedTree {
         (0..self.legged.nl())
             .filter_map(|k| {
                 let p = self.parent_link[k]?;
-                (coord_of[k] == coord_of[p]).then(|| Constraint::Lock(self.model.v_start[self.body_of_link[k]]))
+                (coord_of[k] == coord_of[p])
+                    .then(|| Constraint::Lock(self.model.v_start[self.body_of_link[k]]))
             })
             .collect()
     }

@@ -72,8 +72,8 @@ pub use error::MultibodyError;
 pub use impulse::impulse_solve;
 pub use joint::{JointKind, JointState, joint_state};
 pub use kinematics::{
-    angular_acceleration, angular_velocity, bias_accelerations, configuration_rate, forward_kinematics,
-    point_acceleration, point_jacobian, point_position, point_velocity,
+    angular_acceleration, angular_velocity, bias_accelerations, body_accelerations, configuration_rate,
+    forward_kinematics, point_acceleration, point_jacobian, point_position, point_velocity,
 };
 pub use legged::{LeggedTree, LeggedTreeError};
 pub use model::{Body, Contact, ContactRows, Joint, Model, TreeError};
@@ -82,7 +82,12 @@ pub use rnea::{bias_force, force_at_point, inverse_dynamics};
 use crate::real::Real;
 
 /// [`inverse_dynamics`] into a new vector (allocates a workspace).
-pub fn inverse_dynamics_vec<T: Real>(model: &Model, q: &[T], v: &[T], a: &[T]) -> Result<Vec<T>, MultibodyError> {
+pub fn inverse_dynamics_vec<T: Real>(
+    model: &Model,
+    q: &[T],
+    v: &[T],
+    a: &[T],
+) -> Result<Vec<T>, MultibodyError> {
     let mut d = Data::new(model);
     Ok(inverse_dynamics(model, &mut d, q, v, a, None)?.to_vec())
 }
@@ -94,7 +99,12 @@ pub fn mass_matrix_vec<T: Real>(model: &Model, q: &[T]) -> Result<Vec<T>, Multib
 }
 
 /// [`forward_dynamics`] into a new vector (allocates a workspace).
-pub fn forward_dynamics_vec<T: Real>(model: &Model, q: &[T], v: &[T], tau: &[T]) -> Result<Vec<T>, MultibodyError> {
+pub fn forward_dynamics_vec<T: Real>(
+    model: &Model,
+    q: &[T],
+    v: &[T],
+    tau: &[T],
+) -> Result<Vec<T>, MultibodyError> {
     let mut d = Data::new(model);
     Ok(forward_dynamics(model, &mut d, q, v, tau, None)?.to_vec())
 }

@@ -13,11 +13,15 @@ pub enum TreeError {
     BadMass { body: String, quantity: &'static str, value: f64 },
     #[error("body '{body}': joint axis {axis:?} has length {norm}, not 1 (to 1e-9)")]
     AxisNotUnit { body: String, axis: [f64; 3], norm: f64 },
-    #[error("body '{body}': rotational inertia about the mass centre is not symmetric positive semi-definite")]
+    #[error(
+        "body '{body}': rotational inertia about the mass centre is not symmetric positive semi-definite"
+    )]
     BadInertia { body: String },
     #[error("contact '{contact}': body {body} does not exist (the tree has {count})")]
     NoSuchBody { contact: String, body: usize, count: usize },
-    #[error("contact '{contact}': radius {radius} is not finite and >= 0, or normal {normal:?} is not a unit vector")]
+    #[error(
+        "contact '{contact}': radius {radius} is not finite and >= 0, or normal {normal:?} is not a unit vector"
+    )]
     BadContact { contact: String, radius: f64, normal: [f64; 3] },
 }
 
@@ -218,7 +222,8 @@ fn inertia_is_psd(i: &M3<f64>) -> bool {
     let a = |r: usize, s: usize| i[r][s] + if r == s { eps } else { 0.0 };
     let m1 = a(0, 0);
     let m2 = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
-    let m3 = a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1)) - a(0, 1) * (a(1, 0) * a(2, 2) - a(1, 2) * a(2, 0))
+    let m3 = a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1))
+        - a(0, 1) * (a(1, 0) * a(2, 2) - a(1, 2) * a(2, 0))
         + a(0, 2) * (a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0));
     m1 > 0.0 && m2 > 0.0 && m3 > 0.0
 }

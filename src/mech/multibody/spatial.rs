@@ -59,7 +59,9 @@ pub fn tmul<T: Real>(e: &M3<T>, a: V3<T>) -> V3<T> {
 /// `A B`.
 #[inline(always)]
 pub fn mat_mul<T: Real>(a: &M3<T>, b: &M3<T>) -> M3<T> {
-    std::array::from_fn(|i| std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]))
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j])
+    })
 }
 /// `A^T`.
 #[inline(always)]
@@ -202,10 +204,7 @@ impl<T: Real> Transform<T> {
     }
     /// A constant transform as scalars of type `T`.
     pub fn lift(x: &Transform<f64>) -> Self {
-        Transform {
-            rot: std::array::from_fn(|i| lift(x.rot[i])),
-            trans: lift(x.trans),
-        }
+        Transform { rot: std::array::from_fn(|i| lift(x.rot[i])), trans: lift(x.trans) }
     }
     /// `X m = (E w, E (v - r x w))` (Featherstone 2008, eq. 2.24).
     #[inline(always)]
@@ -232,10 +231,7 @@ impl<T: Real> Transform<T> {
     /// `self * x_ab`: first `x_ab` (A to B), then `self` (B to C).
     #[inline(always)]
     pub fn compose(&self, x_ab: &Transform<T>) -> Transform<T> {
-        Transform {
-            rot: mat_mul(&self.rot, &x_ab.rot),
-            trans: add(x_ab.trans, tmul(&x_ab.rot, self.trans)),
-        }
+        Transform { rot: mat_mul(&self.rot, &x_ab.rot), trans: add(x_ab.trans, tmul(&x_ab.rot, self.trans)) }
     }
     /// The point with B coordinates `p` in A coordinates: `r + E^T p`.
     #[inline(always)]
@@ -372,7 +368,11 @@ mod tests {
     #[test]
     fn inertia_transform_is_x_transpose_i_x() {
         let x = sample_transform();
-        let i = Inertia::from_com(1.7, [0.1, 0.3, -0.2], [[0.5, 0.01, 0.02], [0.01, 0.4, -0.03], [0.02, -0.03, 0.3]]);
+        let i = Inertia::from_com(
+            1.7,
+            [0.1, 0.3, -0.2],
+            [[0.5, 0.01, 0.02], [0.01, 0.4, -0.03], [0.02, -0.03, 0.3]],
+        );
         let v = Motion { ang: [0.4, -0.1, 0.3], lin: [0.2, 0.5, -0.6] };
         // X^T (I (X v)) against (X^T I X) v
         let want = x.inv_apply_force(&i.mul_motion(&x.apply_motion(&v)));
