@@ -15,6 +15,29 @@
 //! - Every algorithm is generic over the scalar ([`Real`](crate::real::Real)): on dual
 //!   numbers it returns exact derivatives.
 //!
+//! # Example: a double pendulum
+//! Point masses `m1`, `m2` on massless links `l1`, `l2`, hinged about z; the mass matrix is
+//! the textbook one, `M11 = m1 l1^2 + m2 (l1^2 + l2^2 + 2 l1 l2 cos q2)`,
+//! `M12 = m2 (l2^2 + l1 l2 cos q2)`, `M22 = m2 l2^2` (relative angle `q2`).
+//! ```
+//! use ambler::mech::multibody::{Data, Joint, JointKind, Model, mass_matrix, spatial::Transform};
+//! let (m1, m2, l1, l2) = (1.0, 2.0, 0.7, 0.4);
+//! let hinge = |x: f64| Joint {
+//!     kind: JointKind::Revolute { axis: [0.0, 0.0, 1.0] },
+//!     placement: Transform::translation([x, 0.0, 0.0]),
+//! };
+//! let mut model = Model::new([0.0, -9.81, 0.0]);
+//! let upper = model.add_body(None, hinge(0.0), "upper", m1, [l1, 0.0, 0.0], [[0.0; 3]; 3])?;
+//! model.add_body(Some(upper), hinge(l1), "lower", m2, [l2, 0.0, 0.0], [[0.0; 3]; 3])?;
+//! let mut data = Data::<f64>::new(&model);
+//! let q2 = 0.3f64;
+//! let m = mass_matrix(&model, &mut data, &[0.1, q2])?;
+//! let m11 = m1 * l1 * l1 + m2 * (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * q2.cos());
+//! let m12 = m2 * (l2 * l2 + l1 * l2 * q2.cos());
+//! assert!((m[0] - m11).abs() < 1e-14 && (m[1] - m12).abs() < 1e-14 && (m[3] - m2 * l2 * l2).abs() < 1e-14);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! # One design for planar and spatial trees
 //! Everything is spatial algebra in 6-vectors; a planar model is the restriction in which
 //! every joint keeps its body in the world's x-y plane (revolute joints about z, prismatic
