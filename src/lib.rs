@@ -4,8 +4,10 @@
 //! [`real`] (the scalar the physics is written in), [`mech`] (planar multibody mechanics),
 //! [`hybrid`] (modes, guards, resets, simulation), [`walkers`] (the catalogue), [`gait`]
 //! (stride function, fixed points, stability), [`control`] (powered gaits, energetics,
-//! step-to-step control); the `ambler` command is a thin layer over these.
+//! step-to-step control); [`biomech`] (the gait lab: human walking data, inverse dynamics);
+//! the `ambler` command is a thin layer over these.
 
+pub mod biomech;
 pub mod control;
 pub mod error;
 pub mod gait;

@@ -1,0 +1,24 @@
+//! The gait lab: human walking data in, joint angles, moments and powers out.
+//!
+//! * [`io`]: C3D (points, analogs, force plates, events), GaitAnalysisToolKit text, OpenSim
+//!   TRC and MOT/STO, CSV.
+//! * [`signal`]: gap filling, the zero-lag Butterworth filter with analytic derivatives,
+//!   five-point differences, resampling.
+//! * [`events`]: foot strike and foot off from force or from kinematics.
+//! * [`anthropometry`], [`segments`], [`inverse`]: the sagittal segment model and Newton-Euler
+//!   inverse dynamics; [`leg2d`] (GaitAnalysisToolKit's 2-D files) and [`trial`] (3-D C3D trials,
+//!   projected onto the plane of progression) build it from data.
+//! * [`cycle_normalise`]: strides to 0-100 % of the gait cycle, mean and standard deviation.
+
+pub mod anthropometry;
+pub mod cycle_normalise;
+pub mod error;
+pub mod events;
+pub mod inverse;
+pub mod io;
+pub mod leg2d;
+pub mod segments;
+pub mod signal;
+pub mod trial;
+
+pub use error::BiomechError;

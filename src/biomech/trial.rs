@@ -1,0 +1,332 @@
+//! A 3-D C3D walking trial through the sagittal model, both legs.
+//!
+//! The model is planar, so every point is projected onto the plane of progression: the forward
+//! axis is the horizontal part of the pelvis's anterior direction (mid-PSIS to mid-ASIS),
+//! averaged over the trial, and the vertical is the lab's up axis. A point p becomes
+//! `(p . forward, p . up)` in metres; ground reactions are projected the same way and their
+//! moment taken about the lab origin in that plane (`x F_y - y F_x` at the centre of pressure;
+//! the free moment is about the vertical and has no part in it).
+//!
+//! Joint centres: hip by Harrington et al. 2007 (J Biomech 40:595-602) from the pelvis
+//! markers, knee and ankle at the mid-points of the epicondyle and malleolus markers. Segments:
+//! pelvis (the hip angle's reference, its axis perpendicular to the ASIS-PSIS line), thigh
+//! hip -> knee, shank knee -> ankle, foot heel -> MT2 for its angle and ankle -> MT2 as the body
+//! (Winter's definition). Each leg takes the plate its foot stands on most while the plate is
+//! loaded; the other plate's load is not added, so a foot that strays onto the other belt loses
+//! that part of its load.
+
+use crate::biomech::anthropometry::Anthropometry;
+use crate::biomech::error::{BiomechError, Result};
+use crate::biomech::events::{EventKind, GaitEvent, force_events, kinematic_events, times};
+use crate::biomech::inverse::{GRAVITY, LegResult, LegTracks, inverse_dynamics};
+use crate::biomech::io::{C3d, force_plates, plate_load};
+use crate::biomech::leg2d::{FilterSettings, check_mass};
+use crate::biomech::segments::Track;
+use crate::biomech::signal::lowpass;
+
+/// Left or right.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    Left,
+    Right,
+}
+
+impl Side {
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Side::Left => "L",
+            Side::Right => "R",
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Left => "left",
+            Side::Right => "right",
+        }
+    }
+    /// As C3D EVENT:CONTEXTS writes it.
+    pub fn context(self) -> &'static str {
+        match self {
+            Side::Left => "Left",
+            Side::Right => "Right",
+        }
+    }
+}
+
+/// How to run a trial.
+#[derive(Debug, Clone)]
+pub struct TrialSettings {
+    pub filter: FilterSettings,
+    pub anthro: Anthropometry,
+    /// Body mass [kg]; from PROCESSING:Bodymass when `None`.
+    pub mass_kg: Option<f64>,
+    /// Vertical force above which a plate is loaded [N].
+    pub fz_threshold: f64,
+    pub sides: Vec<Side>,
+}
+
+/// One leg of a trial.
+#[derive(Debug, Clone)]
+pub struct SideResult {
+    pub side: Side,
+    pub result: LegResult,
+    /// Zero-based plate under this foot, if any.
+    pub plate: Option<usize>,
+    /// From the plate (or from kinematics when there is no plate).
+    pub events: Vec<GaitEvent>,
+    /// From the foot's kinematics (Zeni et al. 2008), always.
+    pub kinematic_events: Vec<GaitEvent>,
+    /// Vertical ground reaction of this leg's plate at each frame, in body weights.
+    pub vertical_grf_bw: Vec<f64>,
+    /// Forward velocity of the MT2 marker at each frame [m/s].
+    pub toe_velocity: Vec<f64>,
+}
+
+/// Both legs of a trial.
+#[derive(Debug, Clone)]
+pub struct TrialResult {
+    pub mass_kg: f64,
+    pub forward: [f64; 3],
+    pub time: Vec<f64>,
+    pub sides: Vec<SideResult>,
+    /// Sum of every plate's vertical force at each analog sample [N], and the sample times.
+    pub analog_time: Vec<f64>,
+    pub total_vertical_n: Vec<f64>,
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn scale(a: [f64; 3], k: f64) -> [f64; 3] {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+fn unit(a: [f64; 3]) -> [f64; 3] {
+    scale(a, 1.0 / dot(a, a).sqrt())
+}
+fn mid(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    scale(add(a, b), 0.5)
+}
+
+/// The lab's up axis: +Y when POINT:Y_SCREEN says so, +Z otherwise.
+fn lab_up(c3d: &C3d) -> [f64; 3] {
+    match c3d.parameters.strings("POINT", "Y_SCREEN").and_then(|v| v.first().cloned()).as_deref() {
+        Some("+Y") => [0.0, 1.0, 0.0],
+        _ => [0.0, 0.0, 1.0],
+    }
+}
+
+/// Run the sagittal inverse dynamics on both legs (or those in `settings.sides`).
+pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
+    let mass = match settings.mass_kg {
+        Some(m) => m,
+        None => c3d.processing("Bodymass").ok_or_else(|| BiomechError::BadParameter {
+            path: c3d.path.clone(),
+            group: "PROCESSING".into(),
+            name: "Bodymass".into(),
+            reason: "absent: give the body mass (--mass KG)".into(),
+        })?,
+    };
+    check_mass(mass)?;
+    settings.anthro.check()?;
+    settings.filter.check(c3d.point_rate)?;
+    let n = c3d.n_frames;
+    if n < 3 {
+        return Err(BiomechError::Invalid {
+            what: c3d.path.clone(),
+            reason: format!("{n} frames; at least 3 needed"),
+        });
+    }
+    let to_m = match c3d.point_units.to_ascii_lowercase().as_str() {
+        "m" => 1.0,
+        "cm" => 0.01,
+        _ => 0.001,
+    };
+    let marker = |label: &str| -> Result<Vec<[f64; 3]>> {
+        Ok(c3d.point(label)?.into_iter().map(|p| scale(p, to_m)).collect())
+    };
+    let (lasis, rasis, lpsis, rpsis) =
+        (marker("LASIS")?, marker("RASIS")?, marker("LPSIS")?, marker("RPSIS")?);
+    let up = lab_up(c3d);
+    // Forward: the horizontal part of mid-PSIS -> mid-ASIS, averaged.
+    let mut fwd = [0.0; 3];
+    for i in 0..n {
+        let a = sub(mid(lasis[i], rasis[i]), mid(lpsis[i], rpsis[i]));
+        if a.iter().all(|c| c.is_finite()) {
+            fwd = add(fwd, sub(a, scale(up, dot(a, up))));
+        }
+    }
+    if dot(fwd, fwd) == 0.0 {
+        return Err(BiomechError::Invalid {
+            what: c3d.path.clone(),
+            reason: "the pelvis markers give no forward direction".into(),
+        });
+    }
+    let forward = unit(fwd);
+    let project = |p: [f64; 3]| [dot(p, forward), dot(p, up)];
+    let time: Vec<f64> = (0..n).map(|i| c3d.frame_time(i)).collect();
+    let f = settings.filter;
+    let track = |pts: &[[f64; 3]], name: &str| -> Result<Track> {
+        let (x, y): (Vec<f64>, Vec<f64>) = pts.iter().map(|&p| project(p)).map(|q| (q[0], q[1])).unzip();
+        Track::filtered(&time, &x, &y, f.cutoff_hz, f.start, &format!("{}: {name}", c3d.path))
+    };
+
+    // Pelvis frame, hip joint centres (Harrington et al. 2007, mm: posterior -0.24 PD - 9.9,
+    // inferior -0.30 PW - 10.9, lateral 0.33 PW + 7.3; PW the inter-ASIS width, PD the pelvis
+    // depth between the ASIS and PSIS mid-points).
+    let mut pelvis_top = Vec::with_capacity(n);
+    let mut pelvis_bottom = Vec::with_capacity(n);
+    let mut hjc = [Vec::with_capacity(n), Vec::with_capacity(n)];
+    for i in 0..n {
+        let masis = mid(lasis[i], rasis[i]);
+        let mpsis = mid(lpsis[i], rpsis[i]);
+        let right = unit(sub(rasis[i], lasis[i]));
+        let ant0 = sub(masis, mpsis);
+        let ant = unit(sub(ant0, scale(right, dot(ant0, right))));
+        let pelvis_up = cross(right, ant);
+        // Positions are in metres here; the regression is in millimetres.
+        let pw_mm = dot(sub(rasis[i], lasis[i]), sub(rasis[i], lasis[i])).sqrt() * 1000.0;
+        let pd_mm = dot(ant0, ant0).sqrt() * 1000.0;
+        let back = (-0.24 * pd_mm - 9.9) / 1000.0;
+        let down = (-0.30 * pw_mm - 10.9) / 1000.0;
+        let lat = (0.33 * pw_mm + 7.3) / 1000.0;
+        for (s, lateral) in [(0, scale(right, -1.0)), (1, right)] {
+            hjc[s].push(add(add(masis, scale(ant, back)), add(scale(pelvis_up, down), scale(lateral, lat))));
+        }
+        pelvis_top.push(masis);
+        pelvis_bottom.push(sub(masis, scale(pelvis_up, 0.1)));
+    }
+    let pelvis_top_t = track(&pelvis_top, "pelvis")?;
+    let pelvis_bottom_t = track(&pelvis_bottom, "pelvis")?;
+
+    // Plates: load per analog sample, and which foot stands on each.
+    let plates = force_plates(c3d)?;
+    let loads: Vec<_> = plates.iter().map(|p| plate_load(c3d, p, settings.fz_threshold)).collect();
+    let per_frame = c3d.analog_per_frame().max(1);
+    let n_analog_samples = loads.first().map_or(0, |l| l.force.len());
+    let analog_time: Vec<f64> =
+        (0..n_analog_samples).map(|s| c3d.frame_time(0) + s as f64 / c3d.analog_rate).collect();
+    let total_vertical_n: Vec<f64> =
+        (0..n_analog_samples).map(|s| loads.iter().map(|l| l.force[s][2]).sum()).collect();
+    let ajc_of = |side: Side| -> Result<Vec<[f64; 3]>> {
+        let p = side.prefix();
+        let (lm, mmal) = (marker(&format!("{p}LM"))?, marker(&format!("{p}MM"))?);
+        Ok(lm.iter().zip(&mmal).map(|(a, b)| mid(*a, *b)).collect())
+    };
+    let ajc = [ajc_of(Side::Left)?, ajc_of(Side::Right)?];
+    let plate_side: Vec<Option<Side>> = loads
+        .iter()
+        .map(|l| {
+            let mut votes = [0usize; 2];
+            for (s, cop) in l.cop.iter().enumerate() {
+                let frame = (s / per_frame).min(n - 1);
+                if !cop[0].is_finite() {
+                    continue;
+                }
+                let d = |a: &[f64; 3]| {
+                    let r = sub(scale(*cop, to_m), *a);
+                    let h = sub(r, scale(up, dot(r, up)));
+                    dot(h, h)
+                };
+                let k = if d(&ajc[0][frame]) <= d(&ajc[1][frame]) { 0 } else { 1 };
+                votes[k] += 1;
+            }
+            match votes {
+                [0, 0] => None,
+                [l, r] if l >= r => Some(Side::Left),
+                _ => Some(Side::Right),
+            }
+        })
+        .collect();
+
+    let mut sides = Vec::new();
+    for &side in &settings.sides {
+        let p = side.prefix();
+        let si = if side == Side::Left { 0 } else { 1 };
+        let kjc: Vec<[f64; 3]> = marker(&format!("{p}LEK"))?
+            .iter()
+            .zip(&marker(&format!("{p}MEK"))?)
+            .map(|(a, b)| mid(*a, *b))
+            .collect();
+        let heel = marker(&format!("{p}HEE"))?;
+        let toe = marker(&format!("{p}MT2"))?;
+        let hip_t = track(&hjc[si], &format!("{} hip joint centre", side.name()))?;
+        let knee_t = track(&kjc, &format!("{} knee joint centre", side.name()))?;
+        let ankle_t = track(&ajc[si], &format!("{} ankle joint centre", side.name()))?;
+        let heel_t = track(&heel, &format!("{p}HEE"))?;
+        let toe_t = track(&toe, &format!("{p}MT2"))?;
+        let plate = plate_side.iter().position(|s| *s == Some(side));
+        let mut load = vec![[0.0; 3]; n];
+        let mut vertical_grf_bw = vec![0.0; n];
+        let mut events = Vec::new();
+        if let Some(k) = plate {
+            let l = &loads[k];
+            // Sagittal force and its moment about the origin, zero while the plate is unloaded.
+            let mut ch = [Vec::new(), Vec::new(), Vec::new()];
+            for s in 0..n_analog_samples {
+                let (fx, fy, mz) = if l.cop[s][0].is_finite() {
+                    let fs = project(l.force[s]);
+                    let c = project(scale(l.cop[s], to_m));
+                    (fs[0], fs[1], c[0] * fs[1] - c[1] * fs[0])
+                } else {
+                    (0.0, 0.0, 0.0)
+                };
+                ch[0].push(fx / mass);
+                ch[1].push(fy / mass);
+                ch[2].push(mz / mass);
+            }
+            let filtered: Vec<Vec<f64>> =
+                ch.iter().map(|c| lowpass(&analog_time, c, f.cutoff_hz, f.start).y).collect();
+            for i in 0..n {
+                let s = (i * per_frame).min(n_analog_samples.saturating_sub(1));
+                load[i] = [filtered[0][s], filtered[1][s], filtered[2][s]];
+                vertical_grf_bw[i] = l.force[s][2] / (mass * GRAVITY);
+            }
+            let fz: Vec<f64> = l.force.iter().map(|v| v[2]).collect();
+            events = force_events(&analog_time, &fz, settings.fz_threshold, 0.05);
+        }
+        let leg = LegTracks {
+            trunk_top: pelvis_top_t.clone(),
+            trunk_bottom: pelvis_bottom_t.clone(),
+            hip: hip_t,
+            knee: knee_t,
+            ankle: ankle_t.clone(),
+            heel: heel_t.clone(),
+            toe: toe_t.clone(),
+            foot_from: ankle_t,
+            foot_to: toe_t.clone(),
+        };
+        let result = inverse_dynamics(&time, &leg, &load, &settings.anthro);
+        let pelvis_x: Vec<f64> = pelvis_top_t.p.iter().map(|q| q[0]).collect();
+        let heel_rel: Vec<f64> = heel_t.p.iter().zip(&pelvis_x).map(|(q, px)| q[0] - px).collect();
+        let toe_rel: Vec<f64> = toe_t.p.iter().zip(&pelvis_x).map(|(q, px)| q[0] - px).collect();
+        let kin = kinematic_events(&time, &heel_rel, &toe_rel, 0.3);
+        if plate.is_none() {
+            events = kin.clone();
+        }
+        let toe_velocity = toe_t.v.iter().map(|v| v[0]).collect();
+        sides.push(SideResult {
+            side,
+            result,
+            plate,
+            events,
+            kinematic_events: kin,
+            vertical_grf_bw,
+            toe_velocity,
+        });
+    }
+    Ok(TrialResult { mass_kg: mass, forward, time, sides, analog_time, total_vertical_n })
+}
+
+/// Foot strikes and foot offs of one side.
+pub fn strikes_and_offs(events: &[GaitEvent]) -> (Vec<f64>, Vec<f64>) {
+    (times(events, EventKind::FootStrike), times(events, EventKind::FootOff))
+}
