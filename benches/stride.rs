@@ -22,7 +22,7 @@ fn simplest(c: &mut Criterion) {
     c.bench_function("simplest fixed point + eigenvalues", |b| {
         b.iter(|| {
             let fp = fixed_point(&mut map, black_box(&guess), &NewtonOptions::default()).unwrap();
-            modes(&fp.jacobian)
+            modes(&fp.jacobian).unwrap()
         })
     });
 }

@@ -13,12 +13,17 @@ pub enum AmblerError {
     BadAssignment { text: String },
     #[error("parameter '{name}': '{value}' is not a number{hint}")]
     BadNumber { name: String, value: String, hint: String },
-    #[error("parameter '{name}' = {value} is outside its valid range {range}")]
+    #[error("parameter '{name}' = {} is outside its valid range {range}", crate::io::shortest(*.value))]
     OutOfRange { name: String, value: f64, range: String },
     #[error("parameter '{name}' is not an angle, so '{value}' cannot carry a unit suffix")]
     NotAnAngle { name: String, value: String },
-    #[error("parameter '{name}' must be a whole number, got {value}")]
+    #[error("parameter '{name}' must be a whole number, got {}", crate::io::shortest(*.value))]
     NotAnInteger { name: String, value: f64 },
+    #[error(
+        "parameter '{name}' = {} is subnormal (nonzero but below {}, where floating point loses precision); use 0 or a value of at least that size",
+        crate::io::shortest(*.value), crate::io::shortest(f64::MIN_POSITIVE)
+    )]
+    Subnormal { name: String, value: f64 },
     #[error("inconsistent parameters: {message}")]
     Inconsistent { message: String },
     #[error("model '{model}' has no state variable '{name}'; its state is: {valid}")]
@@ -27,6 +32,8 @@ pub enum AmblerError {
     MissingStateVariables { missing: String },
     #[error("Newton's method did not converge after {iters} iterations (residual {residual:.3e})")]
     FixedPointNotConverged { iters: usize, residual: f64 },
+    #[error("cannot compute the multipliers: {reason}")]
+    EigenFailed { reason: String },
     #[error("the stride from the current guess failed: {reason}")]
     StrideFailed { reason: String },
     #[error(

@@ -4,12 +4,14 @@
 //! [`real`] (the scalar the physics is written in), [`mech`] (planar multibody mechanics),
 //! [`hybrid`] (modes, guards, resets, simulation), [`walkers`] (the catalogue), [`gait`]
 //! (stride function, fixed points, stability), [`control`] (powered gaits, energetics,
-//! step-to-step control); the `ambler` command is a thin layer over these.
+//! step-to-step control), with [`io`] (files written whole or not at all) beside them; the
+//! `ambler` command is a thin layer over these.
 
 pub mod control;
 pub mod error;
 pub mod gait;
 pub mod hybrid;
+pub mod io;
 pub mod mech;
 pub mod num;
 pub mod plots;

@@ -14,11 +14,22 @@ fn main() -> ExitCode {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     let args = cli::Cli::parse();
-    match cli::run(args) {
+    match run(args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }
     }
+}
+
+/// Run the command with every file it writes in one transaction: all of them are put in
+/// place when it succeeds (standard output included), none when anything fails.
+fn run(args: cli::Cli) -> anyhow::Result<()> {
+    cli::require_stdout()?;
+    let files = ambler::io::Transaction::begin();
+    cli::run(args)?;
+    cli::finish_stdout()?;
+    files.commit()?;
+    Ok(())
 }

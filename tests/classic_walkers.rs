@@ -49,8 +49,8 @@ fn simplest_walker_eigenvalues_agree_by_two_methods() {
     let long = &s.gaits[1];
     let mut map = StrideMap::new(&w, opts());
     let fd = map.jacobian_fd(&long.fixed_point.state, 1e-6).unwrap();
-    let exact = modes(&long.fixed_point.jacobian);
-    let approx = modes(&fd);
+    let exact = modes(&long.fixed_point.jacobian).unwrap();
+    let approx = modes(&fd).unwrap();
     for (e, a) in exact.iter().zip(&approx) {
         assert!((e.value - a.value).norm() < 1e-6, "{:?} vs {:?}", e.value, a.value);
     }

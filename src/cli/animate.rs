@@ -25,8 +25,8 @@ fn animate<const N: usize, W: Walker<N>>(w: &W, options: Options, a: &AnimateArg
     let (traj, origin) = walk(w, options, &a.run, Some(1.0 / a.fps))?;
     let anim = walker_animation(w, &timeline(w, &traj), a.fps);
     save_animation(&anim, &a.out)?;
-    println!("{}: {} steps from {origin}", w.name(), a.run.steps);
-    println!("outcome: {}", traj.outcome);
-    println!("animation: {} ({} frames at {} fps)", a.out.display(), anim.frames.len(), a.fps);
+    outln!("{}: {} steps from {origin}", w.name(), a.run.steps);
+    outln!("outcome: {}", traj.outcome);
+    outln!("animation: {} ({} frames at {} fps)", a.out.display(), anim.frames.len(), a.fps);
     Ok(())
 }

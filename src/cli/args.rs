@@ -66,7 +66,7 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         footholds: Option<PathBuf>,
         /// Number of steps (default 40 for --lqr, every foothold otherwise).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = count_in(1, 100_000))]
         steps: Option<usize>,
         /// The gait to control (default: an unstable one for --lqr, a stable one otherwise).
         #[arg(long)]
@@ -75,10 +75,10 @@ pub enum Command {
         #[arg(long)]
         perturb: Option<String>,
         /// LQR state weight (Q = q I).
-        #[arg(long, default_value_t = 1.0)]
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         q: f64,
         /// LQR input weight.
-        #[arg(long, default_value_t = 1.0)]
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         r: f64,
         /// Footfall: correct each step's input by Newton's method on the real stride.
         #[arg(long)]
@@ -98,7 +98,7 @@ pub struct RunArgs {
     #[command(flatten)]
     pub walker: WalkerArgs,
     /// Number of steps.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, allow_negative_numbers = true, value_parser = count_in(1, 10_000_000))]
     pub steps: usize,
     /// Start state: `cycle` (the stable gait, or the first), `cycle:NAME`, or
     /// `NAME=VALUE,...` giving every state variable just after heel strike.
@@ -120,7 +120,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub samples: Option<PathBuf>,
     /// Sampling interval of the time series, in the walker's time unit.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
     pub sample_dt: f64,
     /// Draw the angles, phase portrait, hip path and ground reaction: a .svg/.png file (the
     /// angles) or a folder (all of them, as SVG and PNG).
@@ -136,7 +136,7 @@ pub struct AnimateArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Frames per second of walking time (one time unit of the walker per second).
-    #[arg(long, default_value_t = 25.0)]
+    #[arg(long, default_value_t = 25.0, allow_negative_numbers = true)]
     pub fps: f64,
 }
 
@@ -152,7 +152,7 @@ pub struct ReportArgs {
     #[arg(long, default_value = "report")]
     pub out: PathBuf,
     /// Steps to simulate and animate.
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, default_value_t = 6, allow_negative_numbers = true, value_parser = count_in(1, 200))]
     pub steps: usize,
 }
 
@@ -168,9 +168,27 @@ pub struct WalkerArgs {
     #[arg(long, default_value = "dop853")]
     pub integrator: String,
     /// Fixed step for euler and rk4, in the walker's time unit.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Relative and absolute tolerance for dopri5 and dop853.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub tol: Option<f64>,
+    /// Most integrator steps in one stride: a stride that needs more ends the run with a
+    /// message saying so (the budget that makes every run end).
+    #[arg(long, default_value_t = ambler::num::DEFAULT_MAX_STEPS, allow_negative_numbers = true,
+          value_parser = count_in(1, 100_000_000))]
+    pub max_steps: usize,
+}
+
+/// A count on the command line checked against its valid range `[lo, hi]`; negative values
+/// are parsed (not taken for a flag) so that the message names the value and the range.
+pub fn count_in(
+    lo: usize,
+    hi: usize,
+) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync + 'static {
+    move |text: &str| match text.trim().parse::<i128>() {
+        Ok(v) if (lo as i128..=hi as i128).contains(&v) => Ok(v as usize),
+        Ok(_) => Err(format!("{} is outside its valid range [{lo}, {hi}]", text.trim())),
+        Err(_) => Err(format!("'{text}' is not a whole number in the valid range [{lo}, {hi}]")),
+    }
 }

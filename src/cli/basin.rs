@@ -1,6 +1,7 @@
 //! `ambler basin MODEL --x NAME:LO:HI --y NAME:LO:HI --grid NxM`: the basin of attraction on
 //! a 2-D slice of start-of-step states, on all cores, resumable from a checkpoint.
 
+use super::checkpoint::{self, Checkpoint};
 use super::grid::parse_grid;
 use super::output::write_atomic;
 use super::plot::write_figures;
@@ -15,8 +16,7 @@ use clap::Args;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Mutex;
 
 /// `ambler basin` options.
@@ -34,7 +34,8 @@ pub struct BasinArgs {
     #[arg(long, default_value = "50x50")]
     pub grid: String,
     /// Most steps walked from each cell.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = 50, allow_negative_numbers = true,
+          value_parser = super::args::count_in(1, 1_000_000))]
     pub steps: usize,
     /// The other state variables, `NAME=VALUE,...` (default: the stable gait's, completed by
     /// the walker's impact relations).
@@ -90,8 +91,20 @@ fn parse_axis<const N: usize, W: Walker<N>>(w: &W, flag: &str, text: &str, cells
     Ok(Axis { index, lo, hi, cells })
 }
 
+/// Most cells in a basin: each is held in memory (about 150 bytes) until the map is written.
+const MAX_CELLS: usize = 4_000_000;
+
 pub fn run(a: &BasinArgs) -> Result<()> {
+    super::output::check_targets([a.out.as_deref(), a.summary.as_deref()])?;
     let (nx, ny) = parse_grid(&a.grid, 10_000, "100x100")?;
+    if nx * ny > MAX_CELLS {
+        bail!(
+            "--grid {}x{} is {} cells; a basin holds at most {MAX_CELLS} in memory: give a coarser grid or split the slice",
+            nx,
+            ny,
+            nx * ny
+        );
+    }
     if !(1..=1_000_000).contains(&a.steps) {
         bail!("--steps {} is outside its valid range [1, 1000000]", a.steps);
     }
@@ -148,78 +161,35 @@ fn fingerprint<const N: usize, W: Walker<N>>(w: &W, s: &BasinSpec<N>) -> String 
     .to_string()
 }
 
-const HEADER: &str = "# ambler basin checkpoint v1 ";
-
-/// Finished cells from a checkpoint of the same run; a torn last line is ignored.
-fn load_checkpoint(path: &Path, print: &str, len: usize) -> Result<Vec<Option<Cell>>> {
-    let mut done = vec![None; len];
-    let Ok(text) = std::fs::read_to_string(path) else {
-        return Ok(done);
-    };
-    let mut lines = text.lines();
-    if lines.next() != Some(&format!("{HEADER}{print}")) {
-        bail!(
-            "{} is the checkpoint of a different basin run (another model, slice, grid or step count); delete it or choose another --out",
-            path.display()
-        );
-    }
-    for line in lines {
-        let Some((i, cell)) = line.split_once(' ') else {
-            continue;
-        };
-        if let (Ok(i), Ok(cell)) = (i.parse::<usize>(), serde_json::from_str::<Cell>(cell))
-            && i < len
-        {
-            done[i] = Some(cell);
-        }
-    }
-    Ok(done)
-}
-
 fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinArgs) -> Result<()> {
     let print = fingerprint(w, spec);
-    let ckpt = a.out.as_ref().map(|p| {
-        let mut s = p.as_os_str().to_owned();
-        s.push(".checkpoint");
-        PathBuf::from(s)
-    });
-    let done = match &ckpt {
-        Some(p) => load_checkpoint(p, &print, spec.len())?,
-        None => Vec::new(),
+    let ckpt = a.out.as_deref().map(checkpoint::path_for);
+    let (file, done) = match &ckpt {
+        Some(p) => {
+            let (c, done) = Checkpoint::open::<Cell>(p, &print, spec.len())?;
+            (Some(Mutex::new(c)), done)
+        }
+        None => (None, Vec::new()),
     };
     let resumed = done.iter().filter(|c| c.is_some()).count();
-    let file = match &ckpt {
-        Some(p) => {
-            let fresh = resumed == 0;
-            let mut f = std::fs::OpenOptions::new()
-                .create(true)
-                .append(!fresh)
-                .write(true)
-                .truncate(fresh)
-                .open(p)
-                .with_context(|| format!("cannot write the checkpoint {}", p.display()))?;
-            if fresh {
-                writeln!(f, "{HEADER}{print}")?;
-            } else {
-                // A torn line from an interrupted run must not swallow the next one.
-                writeln!(f)?;
-            }
-            Some(Mutex::new(f))
-        }
-        None => None,
-    };
     let progress = Progress::new("basin", spec.len(), resumed);
     let started = std::time::Instant::now();
+    let failed = Mutex::new(None);
     let on_cell = |i: usize, c: &Cell| {
         if let Some(f) = &file
             && let Ok(mut f) = f.lock()
+            && let Err(e) = f.record(i, c)
+            && let Ok(mut slot) = failed.lock()
         {
-            let _ = writeln!(f, "{i} {}", serde_json::to_string(c).unwrap_or_default());
+            slot.get_or_insert(e);
         }
         progress.tick();
     };
     let cells = basin(w, spec, a.threads, &done, &on_cell);
     progress.finish();
+    if let Some(e) = failed.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(e);
+    }
     let seconds = started.elapsed().as_secs_f64();
     let names = w.state_names();
     let label = |c: &Cell| -> (String, String) {
@@ -234,9 +204,10 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
         }
     };
     if let Some(path) = &a.out {
+        let units = w.state_units();
         let mut s = format!(
-            "{},{},outcome,gait,period_multiple,steps,detail\n",
-            names[spec.x.index], names[spec.y.index]
+            "{} [{}],{} [{}],outcome,gait,period_multiple,steps,detail\n",
+            names[spec.x.index], units[spec.x.index], names[spec.y.index], units[spec.y.index]
         );
         for (i, c) in cells.iter().enumerate() {
             let (x, y) = spec.coordinates(i);
@@ -245,13 +216,15 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
                 CellOutcome::Converged { period, .. } => (what, period.to_string(), String::new()),
                 _ => (String::new(), String::new(), what),
             };
+            let (x, y) = (ambler::io::shortest(x), ambler::io::shortest(y));
             let _ =
                 writeln!(s, "{x},{y},{outcome},{gait},{period},{},\"{}\"", c.steps, detail.replace('"', "'"));
         }
         write_atomic(path, s.as_bytes())?;
+        drop(file);
         if let Some(p) = ckpt.as_ref().filter(|_| !a.keep_checkpoint) {
-            drop(file);
-            let _ = std::fs::remove_file(p);
+            // only once the cells are in place
+            ambler::io::Transaction::remove_after_commit(p);
         }
     }
     let mut counts: BTreeMap<(String, String), usize> = BTreeMap::new();
@@ -271,7 +244,7 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
         "outcomes": counts.iter().map(|((o, d), n)| json!({"outcome": o, "what": d, "cells": n, "fraction": *n as f64 / cells.len() as f64})).collect::<Vec<_>>(),
     });
     if let Some(p) = &a.summary {
-        write_atomic(p, serde_json::to_string_pretty(&summary)?.as_bytes())?;
+        write_atomic(p, super::output::json_text(&summary)?.as_bytes())?;
     }
     let written = match &a.plot {
         Some(target) => {
@@ -289,10 +262,10 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
         None => Vec::new(),
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", super::output::json_text(&summary)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "{}: basin of attraction over {} in [{}, {}] x {} in [{}, {}], {}x{} cells, up to {} steps each ({:.2} s{})",
         w.name(),
         names[spec.x.index],
@@ -308,7 +281,7 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
         if resumed > 0 { format!(", {resumed} cells from the checkpoint") } else { String::new() }
     );
     for ((o, d), n) in &counts {
-        println!(
+        outln!(
             "  {:>8} cells ({:>6.2}%)  {o}{}",
             n,
             100.0 * *n as f64 / cells.len() as f64,
@@ -319,19 +292,19 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
         print_map(spec, &cells);
     }
     for p in written {
-        println!("plot: {}", p.display());
+        outln!("plot: {}", p.display());
     }
     Ok(())
 }
 
 /// A character map, y up: a letter per gait, a digit for other cycles, `.` fell, `?` undecided.
 fn print_map<const N: usize>(spec: &BasinSpec<N>, cells: &[Cell]) {
-    println!();
+    outln!();
     for (k, a) in spec.attractors.iter().enumerate() {
         let name = if a.name == "gait" { "gait".to_string() } else { format!("{} gait", a.name) };
-        println!("  {} = converged to the {name}", (b'A' + k as u8) as char);
+        outln!("  {} = converged to the {name}", (b'A' + k as u8) as char);
     }
-    println!("  digit = other period-k cycle (k mod 10), . = fell, ! = failed, ? = undecided");
+    outln!("  digit = other period-k cycle (k mod 10), . = fell, ! = failed, ? = undecided");
     for row in (0..spec.y.cells).rev() {
         let line: String = (0..spec.x.cells)
             .map(|col| match &cells[row * spec.x.cells + col].outcome {
@@ -344,6 +317,6 @@ fn print_map<const N: usize>(spec: &BasinSpec<N>, cells: &[Cell]) {
                 CellOutcome::Undecided => '?',
             })
             .collect();
-        println!("  |{line}|");
+        outln!("  |{line}|");
     }
 }

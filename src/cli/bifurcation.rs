@@ -88,7 +88,7 @@ pub fn run(a: &DiagramArgs) -> Result<()> {
         if let Some(path) = &a.out {
             let is_json = path.extension().is_some_and(|e| e == "json");
             let text = if is_json {
-                serde_json::to_string_pretty(&to_json(w, &opts, &gait.name, &cols))?
+                super::output::json_text(&to_json(w, &opts, &gait.name, &cols))?
             } else {
                 to_csv(w, &opts, &cols)
             };
@@ -112,11 +112,11 @@ pub fn run(a: &DiagramArgs) -> Result<()> {
             None => Vec::new(),
         };
         if a.json {
-            println!("{}", serde_json::to_string_pretty(&to_json(w, &opts, &gait.name, &cols))?);
+            outln!("{}", super::output::json_text(&to_json(w, &opts, &gait.name, &cols))?);
         } else {
             summary(w, &opts, &gait.name, &cols);
             for p in written {
-                println!("plot: {}", p.display());
+                outln!("plot: {}", p.display());
             }
         }
         Ok(())
@@ -196,7 +196,7 @@ fn to_csv<const N: usize, W: Walker<N>>(w: &W, o: &DiagramOptions, cols: &[Diagr
 
 fn summary<const N: usize, W: Walker<N>>(w: &W, o: &DiagramOptions, start: &str, cols: &[DiagramColumn<N>]) {
     let name0 = w.state_names()[0];
-    println!(
+    outln!(
         "{}: brute-force bifurcation diagram in {} ({} values, from the {start} gait; {} steps dropped, {} kept per value)",
         w.name(),
         o.param,
@@ -204,24 +204,24 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, o: &DiagramOptions, start: &str,
         o.transient,
         o.keep
     );
-    println!("{:>18}  {:<40} {name0} range", o.param, "behaviour");
+    outln!("{:>18}  {:<40} {name0} range", o.param, "behaviour");
     for c in cols {
         let (lo, hi) =
             c.kept.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |m, x| (m.0.min(x[0]), m.1.max(x[0])));
         let range = if c.kept.is_empty() { String::new() } else { format!("{} .. {}", num(lo), num(hi)) };
-        println!("{:>18}  {:<40} {range}", num(c.value), behaviour(c));
+        outln!("{:>18}  {:<40} {range}", num(c.value), behaviour(c));
     }
-    println!();
+    outln!();
     let mut last = None;
     for c in cols {
         let key = c.failure.as_ref().map(|_| 0).or(c.period).unwrap_or(usize::MAX);
         if last.is_some() && last != Some(key) {
-            println!("  from {} = {}: {}", o.param, num(c.value), behaviour(c));
+            outln!("  from {} = {}: {}", o.param, num(c.value), behaviour(c));
         }
         last = Some(key);
     }
     if let Some(i) = (0..cols.len()).find(|&i| cols[i..].iter().all(|c| c.failure.is_some())) {
-        println!(
+        outln!(
             "walking fails from {} = {} on (last value that walked: {})",
             o.param,
             num(cols[i].value),

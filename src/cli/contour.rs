@@ -79,14 +79,14 @@ pub fn run(a: &ContourArgs) -> Result<()> {
             None => Vec::new(),
         };
         if a.json {
-            println!("{}", serde_json::to_string_pretty(&to_json(w, &map))?);
+            outln!("{}", super::output::json_text(&to_json(w, &map))?);
         } else {
             summary(w, &map);
             if let Some(p) = &a.out {
-                println!("cells: {}", p.display());
+                outln!("cells: {}", p.display());
             }
             for p in written {
-                println!("plot: {}", p.display());
+                outln!("plot: {}", p.display());
             }
         }
         Ok(())
@@ -156,28 +156,44 @@ fn figures<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) -> Vec<(Str
     out
 }
 
+/// The map as CSV: a row per cell and gait family, every column with its unit, numbers in
+/// their shortest exact form (an empty cell where there is no gait or no finite value),
+/// booleans as `true`/`false` (which pandas reads as booleans).
 fn csv<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) -> String {
-    let names = w.state_names();
-    let mut s =
-        format!("{},{},gait,found,period,step_length,speed", axis_name(w, &map.x), axis_name(w, &map.y));
-    for n in names {
-        s.push_str(&format!(",{n}"));
+    let (names, units, u) = (w.state_names(), w.state_units(), w.units());
+    let cell = |v: f64| if v.is_finite() { ambler::io::shortest(v) } else { String::new() };
+    let mut s = format!(
+        "{},{},gait,found,period [{t}],step_length [{l}],speed [{l}/{t}]",
+        axis_name(w, &map.x),
+        axis_name(w, &map.y),
+        t = u.time,
+        l = u.length
+    );
+    for (n, unit) in names.iter().zip(units) {
+        s.push_str(&format!(",{n} [{unit}]"));
     }
-    s.push_str(",stable,impulse_work,collision_loss,admissible\n");
+    s.push_str(&format!(",stable,impulse_work [{e}],collision_loss [{e}],admissible\n", e = u.energy));
     for c in &map.cells {
         for (f, family) in map.families.iter().enumerate() {
-            s.push_str(&format!("{},{},{family}", c.x, c.y));
+            s.push_str(&format!("{},{},{family}", cell(c.x), cell(c.y)));
             match c.gaits.get(f).and_then(|g| g.as_ref()) {
                 Some(g) => {
                     let gait = &g.gait;
-                    s.push_str(&format!(",true,{},{},{}", gait.period, gait.step_length, gait.speed));
+                    s.push_str(&format!(
+                        ",true,{},{},{}",
+                        cell(gait.period),
+                        cell(gait.step_length),
+                        cell(gait.speed)
+                    ));
                     for v in gait.fixed_point.state {
-                        s.push_str(&format!(",{v}"));
+                        s.push_str(&format!(",{}", cell(v)));
                     }
                     let adm = g.admissible.map_or(String::new(), |b| b.to_string());
                     s.push_str(&format!(
                         ",{},{},{},{adm}\n",
-                        gait.stable, g.impulse_work, gait.collision_loss
+                        gait.stable,
+                        cell(g.impulse_work),
+                        cell(gait.collision_loss)
                     ));
                 }
                 None => {
@@ -238,7 +254,7 @@ const TABLE_CELLS: usize = 12;
 
 fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
     let total = map.cells.len();
-    println!(
+    outln!(
         "{}: gaits over {} in [{}, {}] ({} cells) x {} in [{}, {}] ({} cells)",
         w.name(),
         map.x.param,
@@ -251,16 +267,16 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
         map.y.cells
     );
     if map.families.is_empty() {
-        println!("no gait found in any cell");
+        outln!("no gait found in any cell");
         return;
     }
     for (f, family) in map.families.iter().enumerate() {
         let gaits: Vec<&ContourGait<N>> = map.cells.iter().filter_map(|c| c.gaits[f].as_ref()).collect();
         let bad = gaits.iter().filter(|g| g.admissible == Some(false)).count();
         let stable = gaits.iter().filter(|g| g.gait.stable).count();
-        println!();
+        outln!();
         let title = if family == "gait" { "the gait".to_string() } else { format!("{family} gait") };
-        println!(
+        outln!(
             "{title}: found in {} of {total} cells, {stable} stable, impulse not physical in {bad}",
             gaits.len()
         );
@@ -270,22 +286,23 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
                 .map(|g| value(g))
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
             if lo.is_finite() {
-                println!("  {name:<12} {} to {} {unit}", num(lo), num(hi));
+                outln!("  {name:<12} {} to {} {unit}", num(lo), num(hi));
             }
         }
         if map.x.cells > TABLE_CELLS || map.y.cells > TABLE_CELLS {
             continue;
         }
         for (name, unit, value) in quantities(w) {
-            println!(
+            outln!(
                 "  {name} [{unit}] ({} across, {} down; * impulse not physical, - no gait):",
-                map.x.param, map.y.param
+                map.x.param,
+                map.y.param
             );
             let mut head = format!("  {:>12}", "");
             for i in 0..map.x.cells {
                 head.push_str(&format!(" {:>10.5}", map.x.value(i)));
             }
-            println!("{head}");
+            outln!("{head}");
             for j in (0..map.y.cells).rev() {
                 let mut row = format!("  {:>12.6}", map.y.value(j));
                 for i in 0..map.x.cells {
@@ -297,7 +314,7 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
                         None => format!(" {:>10}", "-"),
                     });
                 }
-                println!("{row}");
+                outln!("{row}");
             }
         }
     }

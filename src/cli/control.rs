@@ -203,12 +203,12 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             "b": lin.b.to_vec(), "c": lin.c.to_vec(), "d": lin.d, "design": design_json,
             "steps": steps_json, "stopped": run.stopped,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", super::output::json_text(&v)?);
         return Ok(());
     }
     print!("{report}");
     let err_head = if c.lqr { "|x - x*|" } else { "miss" };
-    println!(
+    outln!(
         "{:>5} {:>16} {:>14} {:>14} {:>14} {:>14}",
         "step",
         format!("{} [{}]", c.input, spec.unit),
@@ -223,7 +223,7 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             (None, Some(t)) => s.foothold - t,
             _ => f64::NAN,
         };
-        println!(
+        outln!(
             "{:>5} {:>16} {:>14} {:>14} {:>14} {:>14}{}",
             s.step,
             format!("{:.9}", s.input),
@@ -235,14 +235,14 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
         );
     }
     if let Some(why) = &run.stopped {
-        println!("stopped: {why}");
+        outln!("stopped: {why}");
     }
     if !run.steps.is_empty() {
         let dist: f64 = run.steps.iter().map(|s| s.step_length).sum();
         let work: f64 = run.steps.iter().map(|s| s.energy.swing_work + s.energy.impulse_work).sum();
         let grav: f64 = run.steps.iter().map(|s| s.energy.gravity_work).sum();
         let loss: f64 = run.steps.iter().map(|s| s.energy.collision_loss).sum();
-        println!(
+        outln!(
             "walked {} {} in {} steps: actuator work {} {e}, gravity work {} {e}, collision loss {} {e}",
             num(dist),
             u.length,
@@ -252,10 +252,10 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             num(loss),
             e = u.energy
         );
-        println!("actuator cost of transport {}", num(work / (w.weight() * dist)));
+        outln!("actuator cost of transport {}", num(work / (w.weight() * dist)));
     }
     if let Some(p) = &c.out {
-        println!("per-step CSV: {}", p.display());
+        outln!("per-step CSV: {}", p.display());
     }
     Ok(())
 }

@@ -119,62 +119,62 @@ fn report<const N: usize, W: Walker<N>>(
         if let Some(reason) = &no_gait {
             out["message"] = json!(reason);
         }
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!("{}", super::output::json_text(&out)?);
         return Ok(());
     }
     for p in &written {
-        println!("plot: {}", p.display());
+        outln!("plot: {}", p.display());
     }
-    println!("{} ({})", w.name(), params_line(w));
+    outln!("{} ({})", w.name(), params_line(w));
     if let Some(reason) = no_gait {
-        println!("no gait found: {reason}");
+        outln!("no gait found: {reason}");
         return Ok(());
     }
     let names = w.state_names();
     let units = w.state_units();
     for g in &search.gaits {
-        println!();
+        outln!();
         let title = if g.name == "gait" { "the gait".to_string() } else { format!("{} gait", g.name) };
-        println!("{title}: {}", if g.stable { "stable" } else { "unstable" });
-        println!("  start of step (just after heel strike):");
+        outln!("{title}: {}", if g.stable { "stable" } else { "unstable" });
+        outln!("  start of step (just after heel strike):");
         for i in 0..N {
-            println!("    {:<14} {:>18}  {}", names[i], num(g.fixed_point.state[i]), units[i]);
+            outln!("    {:<14} {:>18}  {}", names[i], num(g.fixed_point.state[i]), units[i]);
         }
-        println!("  step period      {:>18}  {}", num(g.period), u.time);
-        println!("  step length      {:>18}  {}", num(g.step_length), u.length);
-        println!("  speed            {:>18}  {}/{}", num(g.speed), u.length, u.time);
-        println!("  collision loss   {:>18}  {} per step (heel strike)", num(g.collision_loss), u.energy);
+        outln!("  step period      {:>18}  {}", num(g.period), u.time);
+        outln!("  step length      {:>18}  {}", num(g.step_length), u.length);
+        outln!("  speed            {:>18}  {}/{}", num(g.speed), u.length, u.time);
+        outln!("  collision loss   {:>18}  {} per step (heel strike)", num(g.collision_loss), u.energy);
         if g.switch_loss != 0.0 {
-            println!(
+            outln!(
                 "  impact loss      {:>18}  {} per step ({})",
                 num(g.switch_loss),
                 u.energy,
                 switch_names(w).join(", ")
             );
         }
-        println!("  cost of transport{:>18}  (energy / weight / distance)", num(g.cost_of_transport));
+        outln!("  cost of transport{:>18}  (energy / weight / distance)", num(g.cost_of_transport));
         let e = step_energy(w, &g.fixed_point.state, &g.fixed_point.stride);
         if e.swing_work != 0.0 || e.impulse_work != 0.0 {
-            println!(
+            outln!(
                 "  actuator work    {:>18}  {} per step (in swing {}, impulses {})",
                 num(e.swing_work + e.impulse_work),
                 u.energy,
                 num(e.swing_work),
                 num(e.impulse_work)
             );
-            println!(
+            outln!(
                 "  gravity work     {:>18}  {} per step; work in - impact losses = {:.3e}",
                 num(e.gravity_work),
                 u.energy,
                 e.gravity_work + e.swing_work + e.impulse_work - e.collision_loss - e.switch_loss
             );
-            println!("  actuator cost of transport {:>8}", num(e.actuator_cost_of_transport));
+            outln!("  actuator cost of transport {:>8}", num(e.actuator_cost_of_transport));
         }
         impact_lines(w, &g.fixed_point.stride.pre);
-        println!("  eigenvalues (|lambda|):");
+        outln!("  eigenvalues (|lambda|):");
         let names = eigen_names(w, g);
         for (i, m) in g.modes.iter().enumerate() {
-            println!(
+            outln!(
                 "    {:>15} {:+.10}i   ({:.10}){}",
                 num(m.value.re),
                 m.value.im,
@@ -195,10 +195,10 @@ fn named_values(names: &[String], values: &[f64]) -> Value {
 fn impact_lines<const N: usize, W: Walker<N>>(w: &W, pre: &[f64; N]) {
     let values = w.impact_values(w.mode_names().len() - 1, pre);
     for (c, v) in w.impact_columns().iter().zip(values) {
-        println!("  {c:<40} {:>14}", num(v));
+        outln!("  {c:<40} {:>14}", num(v));
     }
     if w.impact_admissible(pre) == Some(false) {
-        println!(
+        outln!(
             "  warning: this gait's impulses are not physical (McGeer 1990 Sec. 4): the heel strike would have to pull the leading leg, or the push-off pull the trailing foot down"
         );
     }

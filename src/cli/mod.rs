@@ -1,15 +1,19 @@
 //! The `ambler` command: parse, build the walker, run the verb.
 
+// First, so that its `outln!` is in scope in the others.
+#[macro_use]
+mod output;
+
 mod animate;
 mod args;
 mod basin;
 mod bifurcation;
+mod checkpoint;
 mod contour;
 mod control;
 mod cycle;
 mod grid;
 mod models;
-mod output;
 mod plot;
 mod progress;
 mod report;
@@ -18,6 +22,7 @@ mod start;
 mod sweep;
 
 pub use args::{AnimateArgs, Cli, Command, ReportArgs, RunArgs, SimulateArgs, WalkerArgs};
+pub use output::{finish_stdout, require_stdout};
 
 use ambler::num::{Method, Options};
 use anyhow::{Result, bail};
@@ -49,7 +54,7 @@ pub fn integrator_options(w: &WalkerArgs) -> Result<Options> {
     let Some(method) = Method::parse(&w.integrator) else {
         bail!("unknown integrator '{}'; choose one of: euler, rk4, dopri5, dop853", w.integrator);
     };
-    let mut o = Options { method, ..Options::default() };
+    let mut o = Options { method, max_steps: w.max_steps, ..Options::default() };
     if let Some(dt) = w.dt {
         if !(dt.is_finite() && dt > 0.0 && dt <= 1.0) {
             bail!("--dt {dt} is outside its valid range (0, 1]");

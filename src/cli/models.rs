@@ -12,33 +12,33 @@ pub fn list() -> Result<()> {
         .max()
         .unwrap_or(0);
     for m in MODELS {
-        println!("{:<w$}  {}", m.name, m.title);
-        println!("{:<w$}  source: {}", "", m.source);
-        println!("{:<w$}  units: {}", "", m.units);
+        outln!("{:<w$}  {}", m.name, m.title);
+        outln!("{:<w$}  source: {}", "", m.source);
+        outln!("{:<w$}  units: {}", "", m.units);
     }
     for (name, _) in FILE_MODELS {
         let m = model_info(name)?;
-        println!("{:<w$}  {} (models/{name}.toml)", m.name, m.title);
-        println!("{:<w$}  source: {}", "", m.source);
-        println!("{:<w$}  units: {}", "", m.units);
+        outln!("{:<w$}  {} (models/{name}.toml)", m.name, m.title);
+        outln!("{:<w$}  source: {}", "", m.source);
+        outln!("{:<w$}  units: {}", "", m.units);
     }
     Ok(())
 }
 
 pub fn show(name: &str) -> Result<()> {
     let m = model_info(name)?;
-    println!("{}: {}", m.name, m.title);
-    println!("source: {}", m.source);
-    println!("units: {}", m.units);
-    println!();
-    println!("{:<8} {:<7} {:>14}  {:<34} description", "name", "unit", "default", "valid range");
+    outln!("{}: {}", m.name, m.title);
+    outln!("source: {}", m.source);
+    outln!("units: {}", m.units);
+    outln!();
+    outln!("{:<8} {:<7} {:>14}  {:<34} description", "name", "unit", "default", "valid range");
     for s in m.specs {
         let default =
             if s.kind == ParamKind::Angle { format!("{:.6}", s.default) } else { format!("{}", s.default) };
-        println!("{:<8} {:<7} {:>14}  {:<34} {}", s.name, s.unit, default, s.range_text(), s.description);
+        outln!("{:<8} {:<7} {:>14}  {:<34} {}", s.name, s.unit, default, s.range_text(), s.description);
     }
     if m.specs.iter().any(|s| s.kind == ParamKind::Angle) {
-        println!("\nangles are in radians; write --set slope=3deg for degrees");
+        outln!("\nangles are in radians; write --set slope=3deg for degrees");
     }
     Ok(())
 }

@@ -1,34 +1,118 @@
-//! Writing files whole or not at all: write to a temporary file beside the target, then rename.
+//! What a run writes: files whole or not at all (through [`ambler::io`]), standard output
+//! checked for write errors, and numbers in a form that reads back exactly.
 
-use anyhow::{Context, Result};
+use anyhow::{Result, bail};
 use std::io::Write;
 use std::path::Path;
+use std::sync::Mutex;
 
-/// Write `contents` to `path` atomically.
+/// Write `contents` to `path` whole or not at all, in the run's transaction.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
+    Ok(ambler::io::write_atomic(path, contents)?)
+}
+
+/// Check before any work that every file target in `paths` can be written (a regular file
+/// in an existing folder), so that a bad one fails the run before anything is computed.
+pub fn check_targets<'a>(paths: impl IntoIterator<Item = Option<&'a Path>>) -> Result<()> {
+    for p in paths.into_iter().flatten() {
+        ambler::io::check_target(p)?;
+    }
+    Ok(())
+}
+
+/// The first error writing standard output (a full disk, a closed pipe); once set, nothing
+/// more is written and the run ends with it.
+static STDOUT_ERROR: Mutex<Option<String>> = Mutex::new(None);
+
+/// Write one line to standard output, keeping the first error for [`finish_stdout`]
+/// (`println!` would panic on a full disk).
+pub fn print_line(args: std::fmt::Arguments) {
+    let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|p| p.into_inner());
+    if failed.is_some() {
+        return;
+    }
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_fmt(args).and_then(|()| out.write_all(b"\n")) {
+        *failed = Some(e.to_string());
+    }
+}
+
+/// Flush standard output and report the first write error, if any.
+pub fn finish_stdout() -> Result<()> {
+    let flushed = std::io::stdout().lock().flush();
+    let failed = STDOUT_ERROR.lock().unwrap_or_else(|p| p.into_inner()).take();
+    match (failed, flushed) {
+        (Some(e), _) => bail!("cannot write to standard output: {e}"),
+        (None, Err(e)) => bail!("cannot write to standard output: {e}"),
+        (None, Ok(())) => Ok(()),
+    }
+}
+
+/// Refuse to run with standard output closed (`ambler ... >&-`): the output would be lost.
+/// Rust's runtime reopens a closed descriptor 1 on `/dev/null` for reading and writing
+/// before `main`, so that is what a closed standard output looks like here (a shell's
+/// `> /dev/null` opens it write-only, and is accepted).
+pub fn require_stdout() -> Result<()> {
+    #[cfg(unix)]
+    {
+        // SAFETY: fcntl and fstat only read the descriptor's flags and status.
+        let flags = unsafe { libc::fcntl(1, libc::F_GETFL) };
+        let closed = flags == -1 || (flags & libc::O_ACCMODE == libc::O_RDWR && is_dev_null(1));
+        if closed {
+            bail!(
+                "standard output is closed, so the output would be lost; redirect it to a file or to /dev/null"
+            );
+        }
+    }
+    Ok(())
+}
+
+/// True when descriptor `fd` is the `/dev/null` device.
+#[cfg(unix)]
+fn is_dev_null(fd: i32) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    let Ok(null) = std::fs::metadata("/dev/null") else { return false };
+    // SAFETY: a zeroed stat is a valid buffer for fstat to fill.
+    let mut st: libc::stat = unsafe { std::mem::zeroed() };
+    // SAFETY: `st` is a valid, writable stat buffer.
+    let ok = unsafe { libc::fstat(fd, &mut st) } == 0;
+    ok && (st.st_mode & libc::S_IFMT) == libc::S_IFCHR && st.st_rdev as u64 == null.rdev()
+}
+
+/// `println!` through [`print_line`]: write errors end the run with a message, not a panic.
+macro_rules! outln {
+    () => {
+        $crate::cli::output::print_line(format_args!(""))
     };
-    if !dir.is_dir() {
-        anyhow::bail!("cannot write {}: the folder {} does not exist", path.display(), dir.display());
-    }
-    let name = path.file_name().with_context(|| format!("{} is not a file path", path.display()))?;
-    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
-    let result = (|| -> Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)?;
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.with_context(|| format!("cannot write {}", path.display()))
+    ($($arg:tt)*) => {
+        $crate::cli::output::print_line(format_args!($($arg)*))
+    };
 }
 
 /// A number for tables: fixed for moderate magnitudes, scientific otherwise.
 pub fn num(v: f64) -> String {
+    if !v.is_finite() {
+        return ambler::io::shortest(v);
+    }
     if v == 0.0 || (1e-4..1e5).contains(&v.abs()) { format!("{v:.10}") } else { format!("{v:.6e}") }
+}
+
+/// JSON text for a run's output with every `null` member left out: `serde_json` writes a
+/// non-finite number as `null`, and a quantity without a value (no finite number, a check
+/// that does not apply) is omitted rather than given as one. Nulls inside arrays keep their
+/// place (there are none among the arrays Ambler writes, which hold finite numbers).
+pub fn json_text<T: serde::Serialize + ?Sized>(value: &T) -> Result<String> {
+    fn prune(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Object(m) => {
+                m.retain(|_, x| !x.is_null());
+                m.values_mut().for_each(prune);
+            }
+            serde_json::Value::Array(a) => a.iter_mut().for_each(prune),
+            _ => {}
+        }
+    }
+    let mut v = serde_json::to_value(value)?;
+    prune(&mut v);
+    Ok(serde_json::to_string_pretty(&v)?)
 }

@@ -77,7 +77,7 @@ fn write<const N: usize, W: Walker<N>>(w: &W, a: &ReportArgs) -> Result<()> {
         .with_context(|| format!("cannot create the folder {}", a.out.display()))?;
     let page = a.out.join("index.html");
     report.save(&page)?;
-    println!("report: {}", page.display());
+    outln!("report: {}", page.display());
     Ok(())
 }
 

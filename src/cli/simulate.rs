@@ -1,17 +1,30 @@
 //! `ambler simulate MODEL`: walk N steps, write a per-step CSV, the time series and plots.
+//!
+//! Steps and samples are written to their files as they are produced and the summary is
+//! kept as running extremes, so memory does not grow with the number of steps (only
+//! `--plot`, which draws the whole walk, keeps it, and is limited to [`MAX_PLOT_STEPS`]).
 
-use super::output::{num, write_atomic};
+use super::output::{check_targets, num};
 use super::plot::write_figures;
 use super::start::start_state;
 use super::{RunArgs, SimulateArgs, integrator_options};
 use ambler::gait::collision_loss;
-use ambler::hybrid::{StepRecord, Trajectory, simulate, switch_loss};
+use ambler::hybrid::{Sample, StepRecord, Trajectory, simulate, simulate_streaming, switch_loss};
+use ambler::io::{StagedFile, create_staged};
 use ambler::num::Options;
 use ambler::plots::{angles_figure, grf_figure, hip_path_figure, phase_figure, timeline};
 use ambler::walkers::{AnyWalker, Walker, build};
 use ambler::with_walker;
-use anyhow::{Result, bail};
-use std::fmt::Write as _;
+use anyhow::{Context, Result, bail};
+use std::io::Write;
+
+/// Most samples in one step: a finer `--sample-dt` (or a step time limit this long) would
+/// fill memory within a single step.
+const MAX_SAMPLES_PER_STEP: f64 = 100_000.0;
+/// Most rows of a time series: about 200 bytes each, so at most about 20 GB on disk.
+const MAX_SAMPLE_ROWS: f64 = 1e8;
+/// Most steps drawn by `--plot` (which keeps the whole walk in memory).
+pub const MAX_PLOT_STEPS: usize = 10_000;
 
 /// Check the walk's numbers and build the walker.
 pub fn prepare(run: &RunArgs) -> Result<(AnyWalker, Options)> {
@@ -28,34 +41,286 @@ pub fn walk<const N: usize, W: Walker<N>>(
     run: &RunArgs,
     sample_dt: Option<f64>,
 ) -> Result<(Trajectory<N>, String)> {
+    if let Some(dt) = sample_dt {
+        check_sample_dt(w, dt, "--sample-dt")?;
+    }
     let (x0, origin) = start_state(w, options, &run.from, run.perturb.as_deref())?;
     Ok((simulate(w, options, &x0, run.steps, w.step_time_limit(), sample_dt), origin))
 }
 
+/// Refuse a sampling interval that could give more than [`MAX_SAMPLES_PER_STEP`] samples in
+/// one step (which may last up to the walker's step time limit).
+fn check_sample_dt<const N: usize, W: Walker<N>>(w: &W, dt: f64, flag: &str) -> Result<()> {
+    let limit = w.step_time_limit();
+    if limit / dt > MAX_SAMPLES_PER_STEP {
+        bail!(
+            "{flag} {} could give {} samples in one step (a step may last up to {} {} here); at most {MAX_SAMPLES_PER_STEP}: give {flag} {} or more",
+            ambler::io::shortest(dt),
+            ambler::io::shortest((limit / dt).ceil()),
+            ambler::io::shortest(limit),
+            w.units().time,
+            ambler::io::shortest(limit / MAX_SAMPLES_PER_STEP)
+        );
+    }
+    Ok(())
+}
+
 pub fn run(a: &SimulateArgs) -> Result<()> {
     if !(a.sample_dt.is_finite() && a.sample_dt > 0.0) {
-        bail!("--sample-dt {} must be a positive number", a.sample_dt);
+        bail!("--sample-dt {} must be a positive number", ambler::io::shortest(a.sample_dt));
+    }
+    check_targets([a.out.as_deref(), a.samples.as_deref()])?;
+    if a.plot.is_some() && a.run.steps > MAX_PLOT_STEPS {
+        bail!(
+            "--plot draws the whole walk, at most {MAX_PLOT_STEPS} steps; --steps {} is more (write --out and --samples instead)",
+            a.run.steps
+        );
     }
     let (walker, options) = prepare(&a.run)?;
     with_walker!(&walker, w => report(w, options, a))
 }
 
+/// One CSV cell: the shortest form that reads back exactly, empty for a non-finite value.
+fn cell(v: f64) -> String {
+    if v.is_finite() { ambler::io::shortest(v) } else { String::new() }
+}
+
+/// The walk's summary, kept as it goes.
+struct Summary<const N: usize> {
+    completed: usize,
+    walking_time: f64,
+    first_period: f64,
+    last_period: f64,
+    last_state: [f64; N],
+    /// `(min, max)` of each extra sampled quantity over the completed steps.
+    extra: Vec<(f64, f64)>,
+    /// `(min, max)` of each heel-strike quantity.
+    impact: Vec<(f64, f64)>,
+    samples: usize,
+}
+
+fn widen(range: &mut (f64, f64), v: f64) {
+    if v.is_finite() {
+        *range = (range.0.min(v), range.1.max(v));
+    }
+}
+
+/// The open output files of a walk and what their rows need from the steps before.
+struct Writer<'a, const N: usize, W> {
+    w: &'a W,
+    steps: Option<StagedFile>,
+    samples: Option<StagedFile>,
+    /// Height of this step's stance foot above the first one's: each step moves the contact
+    /// `step_length sin(slope)` down the slope.
+    datum: f64,
+    /// Time at the start of this step.
+    t0: f64,
+    /// Samples in the whole run so far.
+    rows: f64,
+    summary: Summary<N>,
+}
+
+impl<const N: usize, W: Walker<N>> Writer<'_, N, W> {
+    /// Write a step's samples and its row, and fold them into the summary.
+    fn step(&mut self, index: usize, record: Option<&StepRecord<N>>, inside: &[Sample<N>]) -> Result<()> {
+        let w = self.w;
+        let mut extremes = vec![(f64::INFINITY, f64::NEG_INFINITY); w.sample_columns().len()];
+        for s in inside {
+            let values = w.sample_values(s.mode, &s.state);
+            for (e, &v) in extremes.iter_mut().zip(&values) {
+                widen(e, v);
+            }
+            if let Some(f) = &mut self.samples {
+                let mut row =
+                    format!("{index},{},{},{}", cell(s.time), cell(self.t0 + s.time), w.mode_names()[s.mode]);
+                for v in &s.state {
+                    row.push(',');
+                    row.push_str(&cell(*v));
+                }
+                row.push(',');
+                row.push_str(&cell(w.energy(s.mode, &s.state) + w.weight() * self.datum));
+                for v in values {
+                    row.push(',');
+                    row.push_str(&cell(v));
+                }
+                writeln!(f, "{row}").with_context(|| format!("cannot write {}", f.path().display()))?;
+            }
+        }
+        self.summary.samples += inside.len();
+        self.rows += inside.len() as f64;
+        let Some(r) = record else { return Ok(()) };
+        let impact = w.impact_values(r.end_mode, &r.pre_impact);
+        if let Some(f) = &mut self.steps {
+            let mut row = r.index.to_string();
+            for v in &r.start {
+                row.push(',');
+                row.push_str(&cell(*v));
+            }
+            for v in [
+                r.duration,
+                r.energy_start + w.weight() * self.datum,
+                collision_loss(w, r.end_mode, &r.pre_impact, &r.post_impact),
+                switch_loss(&r.events),
+                w.step_length(&r.pre_impact),
+            ] {
+                row.push(',');
+                row.push_str(&cell(v));
+            }
+            for (lo, hi) in &extremes {
+                row.push_str(&format!(",{},{}", cell(*lo), cell(*hi)));
+            }
+            for v in &impact {
+                row.push(',');
+                row.push_str(&cell(*v));
+            }
+            writeln!(f, "{row}").with_context(|| format!("cannot write {}", f.path().display()))?;
+        }
+        let s = &mut self.summary;
+        if s.completed == 0 {
+            s.first_period = r.duration;
+        }
+        s.completed += 1;
+        s.walking_time += r.duration;
+        s.last_period = r.duration;
+        s.last_state = r.post_impact;
+        for (e, x) in s.extra.iter_mut().zip(&extremes) {
+            widen(e, x.0);
+            widen(e, x.1);
+        }
+        for (e, &v) in s.impact.iter_mut().zip(&impact) {
+            widen(e, v);
+        }
+        self.datum -= w.step_length(&r.pre_impact) * w.slope().sin();
+        self.t0 += r.duration;
+        Ok(())
+    }
+}
+
+fn steps_header<const N: usize, W: Walker<N>>(w: &W) -> String {
+    let (names, units, u) = (w.state_names(), w.state_units(), w.units());
+    let mut csv = String::from("step");
+    for i in 0..N {
+        csv.push_str(&format!(",{} [{}]", names[i], units[i]));
+    }
+    csv.push_str(&format!(
+        ",step_time [{t}],energy [{e}],collision_loss [{e}],switch_loss [{e}],step_length [{l}]",
+        t = u.time,
+        e = u.energy,
+        l = u.length
+    ));
+    for c in w.sample_columns() {
+        let (n, unit) = split_unit(&c);
+        csv.push_str(&format!(",min_{n} [{unit}],max_{n} [{unit}]"));
+    }
+    for c in w.impact_columns() {
+        csv.push_str(&format!(",{c}"));
+    }
+    csv
+}
+
+fn samples_header<const N: usize, W: Walker<N>>(w: &W) -> String {
+    let (names, units, u) = (w.state_names(), w.state_units(), w.units());
+    let mut csv = format!("step,time_in_step [{t}],time [{t}],mode", t = u.time);
+    for i in 0..N {
+        csv.push_str(&format!(",{} [{}]", names[i], units[i]));
+    }
+    csv.push_str(&format!(",energy [{}]", u.energy));
+    for c in w.sample_columns() {
+        csv.push_str(&format!(",{c}"));
+    }
+    csv
+}
+
+/// A staged CSV file with its header written.
+fn open_csv(path: &std::path::Path, header: &str) -> Result<StagedFile> {
+    let mut f = create_staged(path)?;
+    writeln!(f, "{header}").with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(f)
+}
+
 fn report<const N: usize, W: Walker<N>>(w: &W, options: Options, a: &SimulateArgs) -> Result<()> {
     // walkers with extra quantities (ground reaction force, validity margins) are sampled
-    // even without --samples, for their per-step extremes
+    // even without --samples, for their per-step extremes, at most MAX_SAMPLES_PER_STEP a step
     let extra = w.sample_columns();
     let impact = w.impact_columns();
-    let sampled = a.samples.is_some() || a.plot.is_some() || !extra.is_empty();
-    let (traj, origin) = walk(w, options, &a.run, sampled.then_some(a.sample_dt))?;
-    let extremes = step_extremes(w, &traj, extra.len());
-    if let Some(path) = &a.out {
-        write_atomic(path, steps_csv(w, &traj, &extremes).as_bytes())?;
+    let asked = a.samples.is_some() || a.plot.is_some();
+    if asked {
+        check_sample_dt(w, a.sample_dt, "--sample-dt")?;
     }
-    if let Some(path) = &a.samples {
-        write_atomic(path, samples_csv(w, &traj).as_bytes())?;
+    let sample_dt =
+        if asked { a.sample_dt } else { a.sample_dt.max(w.step_time_limit() / MAX_SAMPLES_PER_STEP) };
+    let sampled = asked || !extra.is_empty();
+    let (x0, origin) = start_state(w, options, &a.run.from, a.run.perturb.as_deref())?;
+    let mut out = Writer {
+        w,
+        steps: a.out.as_deref().map(|p| open_csv(p, &steps_header(w))).transpose()?,
+        samples: a.samples.as_deref().map(|p| open_csv(p, &samples_header(w))).transpose()?,
+        datum: 0.0,
+        t0: 0.0,
+        rows: 0.0,
+        summary: Summary {
+            completed: 0,
+            walking_time: 0.0,
+            first_period: 0.0,
+            last_period: 0.0,
+            last_state: x0,
+            extra: vec![(f64::INFINITY, f64::NEG_INFINITY); extra.len()],
+            impact: vec![(f64::INFINITY, f64::NEG_INFINITY); impact.len()],
+            samples: 0,
+        },
+    };
+    let mut kept = a.plot.is_some().then(|| Trajectory {
+        steps: Vec::new(),
+        samples: Vec::new(),
+        outcome: ambler::hybrid::Outcome::Completed { steps: 0 },
+        final_state: x0,
+    });
+    let mut failure = None;
+    let time_limit = w.step_time_limit();
+    let steps = a.run.steps;
+    let (outcome, final_state) = simulate_streaming(
+        w,
+        options,
+        &x0,
+        steps,
+        time_limit,
+        sampled.then_some(sample_dt),
+        |index, record, inside| {
+            if failure.is_some() {
+                return;
+            }
+            if let Err(e) = out.step(index, record, inside) {
+                failure = Some(e);
+                return;
+            }
+            if index == 0 && a.samples.is_some() {
+                let estimate = out.rows * steps as f64;
+                if estimate > MAX_SAMPLE_ROWS {
+                    failure = Some(anyhow::anyhow!(
+                        "--samples would hold about {} rows ({} a step for {steps} steps); at most {MAX_SAMPLE_ROWS}: give a larger --sample-dt or fewer --steps",
+                        ambler::io::shortest(estimate),
+                        out.rows
+                    ));
+                }
+            }
+            if let Some(t) = &mut kept {
+                t.samples.extend(inside.iter().cloned().map(|s| (index, s)));
+                if let Some(r) = record {
+                    t.steps.push(r.clone());
+                }
+            }
+        },
+    );
+    if let Some(e) = failure {
+        return Err(e);
     }
-    let written = match &a.plot {
-        Some(target) => {
+    for f in [out.steps.take(), out.samples.take()].into_iter().flatten() {
+        f.finish()?;
+    }
+    let written = match (&a.plot, kept) {
+        (Some(target), Some(mut traj)) => {
+            traj.outcome = outcome.clone();
+            traj.final_state = final_state;
             let tl = timeline(w, &traj);
             write_figures(
                 target,
@@ -67,183 +332,62 @@ fn report<const N: usize, W: Walker<N>>(w: &W, options: Options, a: &SimulateArg
                 ],
             )?
         }
-        None => Vec::new(),
+        _ => Vec::new(),
     };
+    let s = &out.summary;
     let names = w.state_names();
     let units = w.state_units();
     let u = w.units();
-    println!("{}: {} steps from {origin}", w.name(), a.run.steps);
-    println!("outcome: {}", traj.outcome);
-    if let (Some(first), Some(last)) = (traj.steps.first(), traj.steps.last()) {
-        let total: f64 = traj.steps.iter().map(|r| r.duration).sum();
-        println!("steps completed: {}, walking time {} {}", traj.steps.len(), num(total), u.time);
-        println!(
+    outln!("{}: {} steps from {origin}", w.name(), a.run.steps);
+    outln!("outcome: {outcome}");
+    if s.completed > 0 {
+        outln!("steps completed: {}, walking time {} {}", s.completed, num(s.walking_time), u.time);
+        outln!(
             "first step period {} {}, last {} {}",
-            num(first.duration),
+            num(s.first_period),
             u.time,
-            num(last.duration),
+            num(s.last_period),
             u.time
         );
-        println!("state after the last heel strike:");
+        outln!("state after the last heel strike:");
         for i in 0..N {
-            println!("  {:<14} {:>18}  {}", names[i], num(last.post_impact[i]), units[i]);
+            outln!("  {:<14} {:>18}  {}", names[i], num(s.last_state[i]), units[i]);
         }
     }
-    if (!extra.is_empty() || !impact.is_empty()) && !traj.steps.is_empty() {
+    if (!extra.is_empty() || !impact.is_empty()) && s.completed > 0 {
         if extra.is_empty() {
-            println!("over the steps completed:");
+            outln!("over the steps completed:");
         } else {
-            println!("over the steps completed (sampled every {} {}):", a.sample_dt, u.time);
+            outln!(
+                "over the steps completed (sampled every {} {}):",
+                ambler::io::shortest(sample_dt),
+                u.time
+            );
         }
-        let done = &extremes[..traj.steps.len()];
-        for (i, c) in extra.iter().enumerate() {
-            let lo = done.iter().map(|r| r[i].0).fold(f64::INFINITY, f64::min);
-            let hi = done.iter().map(|r| r[i].1).fold(f64::NEG_INFINITY, f64::max);
+        for (c, (lo, hi)) in extra.iter().zip(&s.extra) {
             if lo.is_finite() {
-                println!("  {:<34} min {:>14}  max {:>14}", c, num(lo), num(hi));
+                outln!("  {:<34} min {:>14}  max {:>14}", c, num(*lo), num(*hi));
             }
         }
-        for (i, c) in impact.iter().enumerate() {
-            let vals: Vec<f64> =
-                traj.steps.iter().map(|r| w.impact_values(r.end_mode, &r.pre_impact)[i]).collect();
-            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            println!("  {:<34} min {:>14}  max {:>14}", c, num(lo), num(hi));
+        for (c, (lo, hi)) in impact.iter().zip(&s.impact) {
+            if lo.is_finite() {
+                outln!("  {:<34} min {:>14}  max {:>14}", c, num(*lo), num(*hi));
+            }
         }
     }
     if let Some(p) = &a.out {
-        println!("per-step CSV: {}", p.display());
+        outln!("per-step CSV: {}", p.display());
     }
     if let Some(p) = &a.samples {
-        println!("time series CSV: {} ({} samples)", p.display(), traj.samples.len());
+        outln!("time series CSV: {} ({} samples)", p.display(), s.samples);
     }
     for p in written {
-        println!("plot: {}", p.display());
+        outln!("plot: {}", p.display());
     }
     Ok(())
-}
-
-/// Per step, the `(min, max)` of each of the walker's extra quantities over its samples.
-fn step_extremes<const N: usize, W: Walker<N>>(
-    w: &W,
-    traj: &Trajectory<N>,
-    count: usize,
-) -> Vec<Vec<(f64, f64)>> {
-    let mut extremes = vec![vec![(f64::INFINITY, f64::NEG_INFINITY); count]; traj.steps.len() + 1];
-    if count > 0 {
-        for (step, s) in &traj.samples {
-            if let Some(row) = extremes.get_mut(*step) {
-                for (e, v) in row.iter_mut().zip(w.sample_values(s.mode, &s.state)) {
-                    if v.is_finite() {
-                        *e = (e.0.min(v), e.1.max(v));
-                    }
-                }
-            }
-        }
-    }
-    extremes
 }
 
 /// The name of a column `name [unit]` without its unit, and the unit.
 fn split_unit(c: &str) -> (&str, &str) {
     c.split_once(" [").map_or((c, ""), |(n, u)| (n, u.trim_end_matches(']')))
-}
-
-fn steps_csv<const N: usize, W: Walker<N>>(
-    w: &W,
-    traj: &Trajectory<N>,
-    extremes: &[Vec<(f64, f64)>],
-) -> String {
-    let names = w.state_names();
-    let units = w.state_units();
-    let u = w.units();
-    let mut csv = String::from("step");
-    for i in 0..N {
-        let _ = write!(csv, ",{} [{}]", names[i], units[i]);
-    }
-    let _ = write!(
-        csv,
-        ",step_time [{t}],energy [{e}],collision_loss [{e}],switch_loss [{e}],step_length [{l}]",
-        t = u.time,
-        e = u.energy,
-        l = u.length
-    );
-    for c in w.sample_columns() {
-        let (n, unit) = split_unit(&c);
-        let _ = write!(csv, ",min_{n} [{unit}],max_{n} [{unit}]");
-    }
-    for c in w.impact_columns() {
-        let _ = write!(csv, ",{c}");
-    }
-    csv.push('\n');
-    let datum = stance_foot_heights(w, &traj.steps);
-    for r in &traj.steps {
-        let _ = write!(csv, "{}", r.index);
-        for v in &r.start {
-            let _ = write!(csv, ",{v:.17e}");
-        }
-        let _ = write!(
-            csv,
-            ",{:.17e},{:.17e},{:.17e},{:.17e},{:.17e}",
-            r.duration,
-            r.energy_start + w.weight() * datum[r.index],
-            collision_loss(w, r.end_mode, &r.pre_impact, &r.post_impact),
-            switch_loss(&r.events),
-            w.step_length(&r.pre_impact)
-        );
-        for (lo, hi) in &extremes[r.index] {
-            let _ = write!(csv, ",{lo:.10e},{hi:.10e}");
-        }
-        for v in w.impact_values(r.end_mode, &r.pre_impact) {
-            let _ = write!(csv, ",{v:.10e}");
-        }
-        csv.push('\n');
-    }
-    csv
-}
-
-fn samples_csv<const N: usize, W: Walker<N>>(w: &W, traj: &Trajectory<N>) -> String {
-    let names = w.state_names();
-    let units = w.state_units();
-    let u = w.units();
-    let mut csv = format!("step,time_in_step [{t}],time [{t}],mode", t = u.time);
-    for i in 0..N {
-        let _ = write!(csv, ",{} [{}]", names[i], units[i]);
-    }
-    let _ = write!(csv, ",energy [{}]", u.energy);
-    for c in w.sample_columns() {
-        let _ = write!(csv, ",{c}");
-    }
-    csv.push('\n');
-    let datum = stance_foot_heights(w, &traj.steps);
-    let mut t0 = 0.0;
-    let mut last_step = 0;
-    for (step, s) in &traj.samples {
-        if *step != last_step {
-            t0 += traj.steps.get(last_step).map_or(0.0, |r| r.duration);
-            last_step = *step;
-        }
-        let _ = write!(csv, "{step},{:.10e},{:.10e},{}", s.time, t0 + s.time, w.mode_names()[s.mode]);
-        for v in &s.state {
-            let _ = write!(csv, ",{v:.12e}");
-        }
-        let h = datum.get(*step).copied().unwrap_or(*datum.last().unwrap_or(&0.0));
-        let _ = write!(csv, ",{:.12e}", w.energy(s.mode, &s.state) + w.weight() * h);
-        for v in w.sample_values(s.mode, &s.state) {
-            let _ = write!(csv, ",{v:.12e}");
-        }
-        csv.push('\n');
-    }
-    csv
-}
-
-/// Height of each step's stance foot above the first one's: every step moves the contact
-/// `step_length sin(slope)` down the slope.
-fn stance_foot_heights<const N: usize, W: Walker<N>>(w: &W, steps: &[StepRecord<N>]) -> Vec<f64> {
-    let mut h = vec![0.0];
-    for r in steps {
-        let last = *h.last().unwrap_or(&0.0);
-        h.push(last - w.step_length(&r.pre_impact) * w.slope().sin());
-    }
-    h
 }

@@ -92,18 +92,18 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         let laws = power_laws(&c, a.range.log);
         let out = to_json(w, &opts, &c, &laws);
         if let Some(path) = &a.out {
-            write_atomic(path, serde_json::to_string_pretty(&out)?.as_bytes())?;
+            write_atomic(path, super::output::json_text(&out)?.as_bytes())?;
         }
         let written = match &a.plot {
             Some(target) => write_figures(target, &sweep_figures(w, &a.range, &c))?,
             None => Vec::new(),
         };
         if a.json {
-            println!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", super::output::json_text(&out)?);
         } else {
             summary(w, &opts, &c, &laws);
             for p in written {
-                println!("plot: {}", p.display());
+                outln!("plot: {}", p.display());
             }
         }
         Ok(())
@@ -224,7 +224,7 @@ fn summary<const N: usize, W: Walker<N>>(
     laws: &[Option<PowerLaw>],
 ) {
     let scale = if o.scale == Scale::Log { "log" } else { "linear" };
-    println!(
+    outln!(
         "{}: continuation in {} from {} to {} ({scale} steps)",
         w.name(),
         o.param,
@@ -232,15 +232,15 @@ fn summary<const N: usize, W: Walker<N>>(
         show_value(w, &o.param, o.to)
     );
     for note in &c.notes {
-        println!("note: {note}");
+        outln!("note: {note}");
     }
     for (i, (b, law)) in c.branches.iter().zip(laws).enumerate() {
         let (lo, hi) = b
             .points
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |m, p| (m.0.min(p.value), m.1.max(p.value)));
-        println!();
-        println!(
+        outln!();
+        outln!(
             "branch {i}: {} (period {}{}), {} points over {} in [{}, {}]",
             b.gait,
             b.period_multiple,
@@ -258,19 +258,19 @@ fn summary<const N: usize, W: Walker<N>>(
             .collect();
         let stable = stable_ranges(b, &bifs);
         if stable.is_empty() {
-            println!("  unstable everywhere followed");
+            outln!("  unstable everywhere followed");
         }
         for (a, z) in stable {
-            println!(
+            outln!(
                 "  stable for {} in [{}, {}]",
                 o.param,
                 show_value(w, &o.param, a.min(z)),
                 show_value(w, &o.param, a.max(z))
             );
         }
-        println!("  {}", b.end.describe(|v| show_value(w, &o.param, v)));
+        outln!("  {}", b.end.describe(|v| show_value(w, &o.param, v)));
         if let Some(l) = law {
-            println!(
+            outln!(
                 "  scaling: |{}| = {:.6} * {}^{:.6}  (log-log least squares over {} points, R^2 = {:.8})",
                 w.state_names()[l.variable],
                 l.coefficient,
@@ -281,11 +281,11 @@ fn summary<const N: usize, W: Walker<N>>(
             );
         }
     }
-    println!();
+    outln!();
     if c.bifurcations.is_empty() {
-        println!("no bifurcations in the range");
+        outln!("no bifurcations in the range");
     } else {
-        println!("bifurcations:");
+        outln!("bifurcations:");
     }
     for b in &c.bifurcations {
         let crit = b
@@ -294,7 +294,7 @@ fn summary<const N: usize, W: Walker<N>>(
             .min_by(|p, q| (p.norm() - 1.0).abs().total_cmp(&(q.norm() - 1.0).abs()))
             .map(|m| format!("{:+.6}{:+.6}i", m.re, m.im))
             .unwrap_or_default();
-        println!(
+        outln!(
             "  {:<16} {} = {} on branch {} (period {}), critical multiplier {crit}",
             b.kind.name(),
             o.param,

@@ -45,7 +45,7 @@ pub fn footfall_law<const N: usize>(lin: &Linearisation<N>) -> Result<FootfallLa
     let gain: [f64; N] = std::array::from_fn(|j| lin.c[j] / lin.d);
     let closed: [[f64; N]; N] =
         std::array::from_fn(|i| std::array::from_fn(|j| lin.a[i][j] - lin.b[i] * gain[j]));
-    Ok(FootfallLaw { lin: lin.clone(), gain, closed_loop: modes(&closed) })
+    Ok(FootfallLaw { lin: lin.clone(), gain, closed_loop: modes(&closed)? })
 }
 
 /// Foothold positions from text: one number a line, increasing and ahead of the start

@@ -45,8 +45,8 @@ pub fn lqr_design<const N: usize>(lin: &Linearisation<N>, q: f64, r: f64) -> Res
         std::array::from_fn(|i| std::array::from_fn(|j| lin.a[i][j] - lin.b[i] * k[j]));
     Ok(LqrDesign {
         k,
-        open_loop: modes(&lin.a),
-        closed_loop: modes(&closed),
+        open_loop: modes(&lin.a)?,
+        closed_loop: modes(&closed)?,
         riccati_iterations: sol.iterations,
     })
 }

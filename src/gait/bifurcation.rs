@@ -191,7 +191,7 @@ pub(crate) fn switch_period_doubling<W: Walker<N>, const N: usize>(
     at: &Node<N>,
     k: usize,
 ) -> Option<Node<N>> {
-    let modes = super::eigen::modes(&at.jac);
+    let modes = super::eigen::modes(&at.jac).ok()?;
     let m = modes.iter().min_by(|p, q| (p.value + 1.0).norm().total_cmp(&(q.value + 1.0).norm()))?;
     let mut v: Vec<f64> = m.vector.iter().map(|c| c.re).collect();
     let norm = v.iter().map(|c| c * c).sum::<f64>().sqrt();

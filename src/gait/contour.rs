@@ -29,12 +29,10 @@ pub struct GridAxis {
 }
 
 impl GridAxis {
+    /// The `i`-th value, `lo + i (hi - lo) / (cells - 1)` as the decimal the grid means
+    /// (0.3, not 0.30000000000000004: [`crate::io::grid_value`]).
     pub fn value(&self, i: usize) -> f64 {
-        if self.cells == 1 {
-            self.lo
-        } else {
-            self.lo + (self.hi - self.lo) * i as f64 / (self.cells - 1) as f64
-        }
+        crate::io::grid_value(self.lo, self.hi, i, self.cells)
     }
 }
 
@@ -211,7 +209,7 @@ fn flood<W: Walker<N>, const N: usize>(
             let taken =
                 map.cells[k].gaits.iter().flatten().any(|g| same(&g.gait.fixed_point.state, &fp.state));
             if walking && !taken {
-                let gait = gait_from_fixed_point(&here, map.families[f].clone(), fp);
+                let Ok(gait) = gait_from_fixed_point(&here, map.families[f].clone(), fp) else { continue };
                 set(map, k, f, measure(&here, gait));
                 queue.extend(neighbours(nx, ny, k));
                 break;

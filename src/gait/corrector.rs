@@ -185,7 +185,7 @@ pub(crate) struct Node<const N: usize> {
 impl<W: Walker<N>, const N: usize> Problem<'_, W, N> {
     pub fn node(&self, y: Vec<f64>, e: &Eval<N>, prev_tangent: &[f64]) -> Option<Node<N>> {
         let tangent = tangent(e, prev_tangent)?;
-        let modes = super::eigen::modes(&e.jac);
+        let modes = super::eigen::modes(&e.jac).ok()?;
         let eigenvalues: Vec<Complex<f64>> = modes.iter().map(|m| m.value).collect();
         let point = BranchPoint {
             value: self.opts.to_value(y[N]),

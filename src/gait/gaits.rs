@@ -41,13 +41,13 @@ pub fn gait_from_fixed_point<W: Walker<N>, const N: usize>(
     walker: &W,
     name: String,
     fp: FixedPoint<N>,
-) -> Gait<N> {
-    let ms = modes(&fp.jacobian);
+) -> crate::error::Result<Gait<N>> {
+    let ms = modes(&fp.jacobian)?;
     let period = fp.stride.period;
     let step_length = walker.step_length(&fp.stride.pre);
     let last_mode = walker.mode_names().len() - 1;
     let collision_loss = collision_loss(walker, last_mode, &fp.stride.pre, &fp.stride.next);
-    Gait {
+    Ok(Gait {
         name,
         stable: is_stable(&ms),
         modes: ms,
@@ -58,7 +58,7 @@ pub fn gait_from_fixed_point<W: Walker<N>, const N: usize>(
         switch_loss: fp.stride.switch_loss,
         cost_of_transport: (collision_loss + fp.stride.switch_loss) / (walker.weight() * step_length),
         fixed_point: fp,
-    }
+    })
 }
 
 /// Newton's method from each of the walker's seeds; distinct walking solutions, sorted by
@@ -84,8 +84,13 @@ pub fn find_gaits<W: Walker<N>, const N: usize>(walker: &W, options: Options) ->
     }
     found.sort_by(|a, b| a.stride.period.total_cmp(&b.stride.period));
     let names = walker.gait_names(found.len());
-    let gaits =
-        found.into_iter().zip(names).map(|(fp, name)| gait_from_fixed_point(walker, name, fp)).collect();
+    let mut gaits = Vec::new();
+    for (fp, name) in found.into_iter().zip(names) {
+        match gait_from_fixed_point(walker, name, fp) {
+            Ok(g) => gaits.push(g),
+            Err(e) => failures.push(e.to_string()),
+        }
+    }
     GaitSearch { gaits, failures }
 }
 

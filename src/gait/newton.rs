@@ -62,12 +62,17 @@ pub fn fixed_point<W: Walker<N>, const N: usize>(
         let mut accepted = None;
         for _ in 0..12 {
             let trial: [f64; N] = std::array::from_fn(|i| x[i] + lambda * dx[i]);
-            if let Ok(st) = map.stride_with_jacobian(&trial) {
-                let rt = residual(&trial, &st.next);
-                if rt.is_finite() && (rt < r || lambda < 1e-3 || rt < 10.0 * opts.tol) {
-                    accepted = Some((trial, st, rt));
-                    break;
+            match map.stride_with_jacobian(&trial) {
+                Ok(st) => {
+                    let rt = residual(&trial, &st.next);
+                    if rt.is_finite() && (rt < r || lambda < 1e-3 || rt < 10.0 * opts.tol) {
+                        accepted = Some((trial, st, rt));
+                        break;
+                    }
                 }
+                // out of budget: shorter Newton steps would spend it again
+                Err(e) if e.is_budget() => return Err(failed(e)),
+                Err(_) => {}
             }
             lambda *= 0.5;
         }

@@ -1,7 +1,7 @@
 //! The stride function: the Poincare map from just after one heel strike to just after the
 //! next (McGeer 1990, Sec. 3; Garcia 1998, Sec. 3), with its exact Jacobian.
 
-use crate::hybrid::{Outcome, StepEnd, StepOptions, run_step, switch_loss};
+use crate::hybrid::{Outcome, StepEnd, StepOptions, run_step, stride_options, switch_loss};
 use crate::num::{Integrator, Options};
 use crate::walkers::Walker;
 use std::fmt;
@@ -25,6 +25,14 @@ pub struct Stride<const N: usize> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct StrideFailure(pub Outcome);
 
+impl StrideFailure {
+    /// True when the stride ran out of its work budget (integrator steps, smallest step)
+    /// rather than falling: a nearby start will not do better, so a search stops.
+    pub fn is_budget(&self) -> bool {
+        matches!(self.0, Outcome::IntegratorFailed { .. })
+    }
+}
+
 impl fmt::Display for StrideFailure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         self.0.fmt(f)
@@ -41,11 +49,13 @@ pub struct StrideMap<'a, W, const N: usize> {
 
 impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
     pub fn new(walker: &'a W, options: Options) -> Self {
+        let time_limit = walker.step_time_limit();
+        let options = stride_options(options, time_limit);
         StrideMap {
             walker,
             plain: Integrator::new(options, N),
             with_sens: Integrator::new(options, N + N * N),
-            time_limit: walker.step_time_limit(),
+            time_limit,
         }
     }
 

@@ -9,5 +9,8 @@ mod step;
 pub use flow::ModeFlow;
 pub use model::{Guard, GuardEffect, HybridModel, switch_names};
 pub use outcome::Outcome;
-pub use simulate::{StepRecord, Trajectory, simulate};
-pub use step::{Sample, StepEnd, StepEvent, StepOptions, StepResult, run_step, switch_loss};
+pub use simulate::{StepRecord, Trajectory, simulate, simulate_streaming};
+pub use step::{
+    MIN_STEP_FRACTION, Sample, StepEnd, StepEvent, StepOptions, StepResult, run_step, stride_options,
+    switch_loss,
+};

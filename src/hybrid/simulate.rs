@@ -38,7 +38,8 @@ pub struct Trajectory<const N: usize> {
     pub final_state: [f64; N],
 }
 
-/// Simulate up to `steps` steps from `x0`, the state just after a heel strike.
+/// Simulate up to `steps` steps from `x0`, the state just after a heel strike, keeping
+/// every step and sample in memory (see [`simulate_streaming`] for long runs).
 pub fn simulate<M: HybridModel<N>, const N: usize>(
     model: &M,
     integrator: Options,
@@ -47,18 +48,40 @@ pub fn simulate<M: HybridModel<N>, const N: usize>(
     time_limit: f64,
     sample_dt: Option<f64>,
 ) -> Trajectory<N> {
-    let mut integ = Integrator::new(integrator, N);
-    let opts = StepOptions { time_limit, sample_dt, sensitivities: false };
-    let mut records = Vec::with_capacity(steps);
+    let mut records = Vec::with_capacity(steps.min(1 << 16));
     let mut samples = Vec::new();
+    let (outcome, final_state) =
+        simulate_streaming(model, integrator, x0, steps, time_limit, sample_dt, |index, record, inside| {
+            samples.extend(inside.iter().cloned().map(|s| (index, s)));
+            if let Some(r) = record {
+                records.push(r.clone());
+            }
+        });
+    Trajectory { steps: records, samples, outcome, final_state }
+}
+
+/// Simulate up to `steps` steps from `x0` in memory independent of their number: after each
+/// step, `on_step(index, record, samples)` gets the step's record (`None` for the step that
+/// ended the run early) and the samples inside it. Returns the outcome and the state where
+/// the run stopped.
+pub fn simulate_streaming<M: HybridModel<N>, const N: usize>(
+    model: &M,
+    integrator: Options,
+    x0: &[f64; N],
+    steps: usize,
+    time_limit: f64,
+    sample_dt: Option<f64>,
+    mut on_step: impl FnMut(usize, Option<&StepRecord<N>>, &[Sample<N>]),
+) -> (Outcome, [f64; N]) {
+    let mut integ = Integrator::new(super::step::stride_options(integrator, time_limit), N);
+    let opts = StepOptions { time_limit, sample_dt, sensitivities: false };
     let mut x = *x0;
     for index in 0..steps {
         let res = run_step(model, &mut integ, &x, &opts);
-        samples.extend(res.samples.into_iter().map(|s| (index, s)));
         let outcome = match res.end {
             StepEnd::HeelStrike { time, pre, post, .. } => {
                 let end_mode = last_mode(model, &res.events);
-                records.push(StepRecord {
+                let record = StepRecord {
                     index,
                     start: x,
                     duration: time,
@@ -69,7 +92,8 @@ pub fn simulate<M: HybridModel<N>, const N: usize>(
                     energy_post_impact: model.energy(0, &post),
                     end_mode,
                     events: res.events,
-                });
+                };
+                on_step(index, Some(&record), &res.samples);
                 x = post;
                 continue;
             }
@@ -81,9 +105,10 @@ pub fn simulate<M: HybridModel<N>, const N: usize>(
             StepEnd::NonFinite { time } => Outcome::NonFinite { step: index, time },
             StepEnd::Integrator(e) => Outcome::IntegratorFailed { step: index, message: e.to_string() },
         };
-        return Trajectory { steps: records, samples, outcome, final_state: x };
+        on_step(index, None, &res.samples);
+        return (outcome, x);
     }
-    Trajectory { steps: records, samples, outcome: Outcome::Completed { steps }, final_state: x }
+    (Outcome::Completed { steps }, x)
 }
 
 /// The mode the step was in when it ended, from its mode-switch events.

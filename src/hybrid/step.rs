@@ -12,7 +12,7 @@
 
 use super::flow::ModeFlow;
 use super::model::{GuardEffect, HybridModel};
-use crate::num::{Integrator, NumError, locate_event_from};
+use crate::num::{Integrator, NumError, Options, locate_event_from};
 use crate::real::{Dual, gradient, jacobian};
 
 /// An event inside a step.
@@ -81,12 +81,25 @@ pub struct StepOptions {
     pub sensitivities: bool,
 }
 
+/// Smallest adaptive step of a stride, as a fraction of the step's time limit (which is a few
+/// stride periods): far below any step the built-in walkers take (1e-6 of the period and up),
+/// far above the round-off of t.
+pub const MIN_STEP_FRACTION: f64 = 1e-12;
+
+/// `options` with the smallest step set from the step's time limit (unless already set), for
+/// the integrator of [`run_step`].
+pub fn stride_options(options: Options, time_limit: f64) -> Options {
+    let h_min = if options.h_min > 0.0 { options.h_min } else { MIN_STEP_FRACTION * time_limit };
+    Options { h_min: if h_min.is_finite() { h_min } else { 0.0 }, ..options }
+}
+
 fn to_array<const N: usize>(x: &[f64]) -> [f64; N] {
     x[..N].try_into().expect("state length")
 }
 
 /// Run one step from `x0` (just after heel strike, mode 0). `integ` must have been created
-/// for dimension `N` (or `N + N*N` with sensitivities).
+/// for dimension `N` (or `N + N*N` with sensitivities), with [`stride_options`]. The step
+/// ends after at most `Options::max_steps` integrator steps, so every stride ends.
 pub fn run_step<M: HybridModel<N>, const N: usize>(
     model: &M,
     integ: &mut Integrator,
@@ -122,8 +135,15 @@ pub fn run_step<M: HybridModel<N>, const N: usize>(
     // The crossing each guard's location found in this step, with the state there, for the
     // guards that share its function (`HybridModel::guard_same_as`).
     let mut located: Vec<Option<(f64, [f64; N])>> = vec![None; model.guards(mode).len()];
+    let max_steps = integ.options().max_steps;
+    let mut taken = 0usize;
     loop {
         let flow = ModeFlow { model, mode, sensitivities: opts.sensitivities };
+        if taken >= max_steps {
+            let end = StepEnd::Integrator(NumError::TooManySteps { t: integ.t(), max_steps });
+            return StepResult { end, events, samples };
+        }
+        taken += 1;
         if let Err(e) = integ.step(&flow, opts.time_limit) {
             return StepResult { end: StepEnd::Integrator(e), events, samples };
         }

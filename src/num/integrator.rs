@@ -291,6 +291,9 @@ impl Integrator {
             if too_small || n_rej > MAX_REJECTIONS || h_abs == 0.0 {
                 return Err(NumError::StepSizeTooSmall { t: self.t, h: dir * h_abs });
             }
+            if !last && h_abs < self.opts.h_min {
+                return Err(NumError::StepBelowMinimum { t: self.t, h: dir * h_abs, h_min: self.opts.h_min });
+            }
             let h = dir * h_abs;
             let err = self.trial(sys, h);
             let finite = err.is_finite() && all_finite(&self.x_new);

@@ -54,6 +54,11 @@ impl std::fmt::Display for Method {
     }
 }
 
+/// Default of [`Options::max_steps`]: a stride of the built-in walkers takes 10 to 400
+/// steps with the adaptive methods at their default tolerance and about 4000 with Euler at
+/// its default step, so this cap is only met by a run that would not end in reasonable time.
+pub const DEFAULT_MAX_STEPS: usize = 100_000;
+
 /// Integration options.
 #[derive(Clone, Copy, Debug)]
 pub struct Options {
@@ -66,7 +71,12 @@ pub struct Options {
     pub atol: f64,
     /// Largest step of the adaptive methods (fixed-step methods use `dt`).
     pub h_max: f64,
-    /// Largest number of steps in one [`integrate`](super::integrate::integrate) call.
+    /// Smallest step of the adaptive methods before they give up with
+    /// [`NumError::StepBelowMinimum`](super::NumError::StepBelowMinimum) (0: only the
+    /// floating-point resolution of t limits it).
+    pub h_min: f64,
+    /// Largest number of steps in one [`integrate`](super::integrate::integrate) call, and in
+    /// one stride of a walker (`hybrid::run_step`): the work budget that makes every run end.
     pub max_steps: usize,
 }
 
@@ -78,7 +88,8 @@ impl Default for Options {
             rtol: 1e-10,
             atol: 1e-10,
             h_max: f64::INFINITY,
-            max_steps: 1_000_000,
+            h_min: 0.0,
+            max_steps: DEFAULT_MAX_STEPS,
         }
     }
 }
@@ -114,6 +125,6 @@ mod tests {
         assert_eq!(o.method, Method::Dop853);
         assert_eq!((o.dt, o.rtol, o.atol), (1e-3, 1e-10, 1e-10));
         assert_eq!(o.h_max, f64::INFINITY);
-        assert_eq!(o.max_steps, 1_000_000);
+        assert_eq!((o.h_min, o.max_steps), (0.0, DEFAULT_MAX_STEPS));
     }
 }

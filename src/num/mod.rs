@@ -20,5 +20,5 @@ pub use error::NumError;
 pub use event::{Direction, locate_event, locate_event_from};
 pub use integrate::integrate;
 pub use integrator::{Integrator, Stats};
-pub use method::{Method, Options};
+pub use method::{DEFAULT_MAX_STEPS, Method, Options};
 pub use system::OdeSystem;

@@ -45,11 +45,5 @@ impl fmt::Display for VizError {
     }
 }
 
-impl std::error::Error for VizError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            VizError::Io { source, .. } => Some(source),
-            _ => None,
-        }
-    }
-}
+/// No `source`: every cause is already in the message, and `{:#}` must not print it twice.
+impl std::error::Error for VizError {}

@@ -1,8 +1,6 @@
 //! Atomic file writing and extension dispatch.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::path::Path;
 
 use super::error::VizError;
 
@@ -16,32 +14,16 @@ pub(crate) fn extension_of(path: &Path, allowed: &'static [&'static str]) -> Res
     }
 }
 
-/// Writes `bytes` to `path` atomically: the data goes to a hidden temporary
-/// file in the same directory, which is then renamed over `path`. On any
-/// error the temporary file is removed, so nothing is left behind.
+/// Writes `bytes` to `path` whole or not at all, through [`crate::io::write_atomic`]: a
+/// temporary file beside it, renamed over it when complete (or staged in the run's
+/// transaction).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), VizError> {
-    static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let io_err = |source| VizError::Io { path: path.to_path_buf(), source };
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name =
-        path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".to_string());
-    let tmp =
-        dir.join(format!(".{name}.tmp-{}-{}", std::process::id(), COUNTER.fetch_add(1, Ordering::Relaxed)));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        drop(f);
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io_err(e));
-    }
-    Ok(())
+    crate::io::write_atomic(path, bytes).map_err(|e| match e {
+        crate::io::WriteError::Io { path, error } => VizError::Io { path, source: error },
+        crate::io::WriteError::Refused { path, reason } => {
+            VizError::Io { path, source: std::io::Error::other(reason) }
+        }
+    })
 }
 
 #[cfg(test)]

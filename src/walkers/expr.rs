@@ -1,11 +1,17 @@
 //! Arithmetic on named parameters, for walker files: `a + b`, `0.68 / (1 - 0.68)`,
 //! `asin(7.25 / 144)`, `sqrt(I / m)`, `x^2`. Precedence: `^` over unary minus over `* /` over `+ -`.
+//!
+//! A recursive-descent parser, linear in the length of the text, with its nesting (brackets,
+//! calls, unary minus, powers) limited to [`MAX_DEPTH`] so that no text overflows the stack.
 
 use std::collections::HashMap;
 
+/// Deepest nesting of brackets, function calls, unary minus and powers in one expression.
+pub const MAX_DEPTH: usize = 100;
+
 /// Evaluate `text` with the variables in `vars`; the error says what went wrong and where.
 pub fn eval(text: &str, vars: &HashMap<&str, f64>) -> Result<f64, String> {
-    let mut p = Parser { s: text.as_bytes(), i: 0, vars };
+    let mut p = Parser { s: text.as_bytes(), i: 0, vars, depth: 0 };
     let v = p.sum()?;
     p.ws();
     if p.i < p.s.len() {
@@ -18,9 +24,23 @@ struct Parser<'a> {
     s: &'a [u8],
     i: usize,
     vars: &'a HashMap<&'a str, f64>,
+    depth: usize,
 }
 
 impl Parser<'_> {
+    /// Run `f` one level deeper, or fail past [`MAX_DEPTH`].
+    fn nested(&mut self, f: impl FnOnce(&mut Self) -> Result<f64, String>) -> Result<f64, String> {
+        if self.depth >= MAX_DEPTH {
+            return Err(format!(
+                "the expression nests deeper than {MAX_DEPTH} levels (brackets, calls, unary minus or powers) at column {}",
+                self.i + 1
+            ));
+        }
+        self.depth += 1;
+        let v = f(self);
+        self.depth -= 1;
+        v
+    }
     fn ws(&mut self) {
         while self.i < self.s.len() && self.s[self.i].is_ascii_whitespace() {
             self.i += 1;
@@ -51,7 +71,7 @@ impl Parser<'_> {
     fn unary(&mut self) -> Result<f64, String> {
         if self.peek() == Some(b'-') {
             self.i += 1;
-            return Ok(-self.unary()?);
+            return Ok(-self.nested(Self::unary)?);
         }
         self.power()
     }
@@ -59,7 +79,7 @@ impl Parser<'_> {
         let b = self.atom()?;
         if self.peek() == Some(b'^') {
             self.i += 1;
-            let e = self.unary()?;
+            let e = self.nested(Self::unary)?;
             return Ok(b.powf(e));
         }
         Ok(b)
@@ -69,7 +89,7 @@ impl Parser<'_> {
         match self.peek() {
             Some(b'(') => {
                 self.i += 1;
-                let v = self.sum()?;
+                let v = self.nested(Self::sum)?;
                 if self.peek() != Some(b')') {
                     return Err(format!("missing ')' for the '(' at column {}", start + 1));
                 }
@@ -100,7 +120,7 @@ impl Parser<'_> {
                 }
                 let name = std::str::from_utf8(&self.s[st..self.i]).unwrap_or("");
                 if self.peek() == Some(b'(') {
-                    let x = self.atom()?;
+                    let x = self.nested(Self::atom)?;
                     return match name {
                         "sqrt" => Ok(x.sqrt()),
                         "sin" => Ok(x.sin()),
@@ -144,5 +164,24 @@ mod tests {
         assert!(eval("a + c", &vars).unwrap_err().contains("unknown parameter 'c'"));
         assert!(eval("(a", &vars).unwrap_err().contains("missing ')'"));
         assert!(eval("a b", &vars).unwrap_err().contains("unexpected 'b'"));
+    }
+
+    // issue 12: 30,000 nested brackets, 20,000 nested calls and 10^6 chained unary minus or
+    // `^` overflowed the stack
+    #[test]
+    fn issue_12_deep_nesting_is_an_error_not_a_crash() {
+        let vars = HashMap::new();
+        let n = 30_000;
+        let deep = ["(".repeat(n), "1".into(), ")".repeat(n)].concat();
+        assert!(eval(&deep, &vars).unwrap_err().contains("nests deeper than"));
+        let calls = ["sin(".repeat(20_000), "1".into(), ")".repeat(20_000)].concat();
+        assert!(eval(&calls, &vars).unwrap_err().contains("nests deeper than"));
+        assert!(eval(&"-".repeat(1_000_000), &vars).unwrap_err().contains("nests deeper than"));
+        assert!(eval(&"2^".repeat(1_000_000), &vars).unwrap_err().contains("nests deeper than"));
+        let ok = ["(".repeat(MAX_DEPTH - 1), "2".into(), ")".repeat(MAX_DEPTH - 1)].concat();
+        assert_eq!(eval(&ok, &vars).unwrap(), 2.0);
+        // a long flat sum is fine
+        let flat = vec!["1"; 100_000].join("+");
+        assert_eq!(eval(&flat, &vars).unwrap(), 100_000.0);
     }
 }

@@ -20,6 +20,34 @@ pub const FILE_MODELS: &[(&str, &str)] = &[
     ("torso", include_str!("../../models/torso.toml")),
 ];
 
+/// Largest walker file read, in bytes: the built-in ones are 2 to 8 KB.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// The text of the walker file at `path`: a regular file (not a FIFO, a device or a folder,
+/// which could block or never end) of at most [`MAX_FILE_BYTES`], in UTF-8.
+fn read_walker_file(path: &str) -> Result<String> {
+    use std::io::Read;
+    let unreadable = |reason: String| AmblerError::WalkerFileUnreadable { path: path.into(), reason };
+    // metadata before open: opening a FIFO for reading blocks until a writer comes
+    let meta = std::fs::metadata(path).map_err(|e| unreadable(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(unreadable("it is not a regular file (a folder, FIFO or device)".into()));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(unreadable(format!(
+            "it has {} bytes; a walker file has at most {MAX_FILE_BYTES}",
+            meta.len()
+        )));
+    }
+    let file = std::fs::File::open(path).map_err(|e| unreadable(e.to_string()))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(|e| unreadable(e.to_string()))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(unreadable(format!("it grew past {MAX_FILE_BYTES} bytes while being read")));
+    }
+    String::from_utf8(bytes).map_err(|e| unreadable(format!("it is not UTF-8 text ({e})")))
+}
+
 type Cache = Mutex<Vec<(String, Arc<WalkerFile>)>>;
 
 /// Parsed files, so that each is parsed (and its names allocated) once per process.
@@ -37,9 +65,7 @@ pub fn load_file(name: &str) -> Result<Option<Arc<WalkerFile>>> {
     let parsed = if let Some((n, text)) = FILE_MODELS.iter().find(|(n, _)| *n == name) {
         WalkerFile::parse(&format!("models/{n}.toml"), text)?
     } else if name.ends_with(".toml") {
-        let text = std::fs::read_to_string(name)
-            .map_err(|e| AmblerError::WalkerFileUnreadable { path: name.into(), reason: e.to_string() })?;
-        WalkerFile::parse(name, &text)?
+        WalkerFile::parse(name, &read_walker_file(name)?)?
     } else {
         return Ok(None);
     };
@@ -67,14 +93,33 @@ pub fn build_file(file: Arc<WalkerFile>, assignments: &[String]) -> Result<AnyWa
     for a in assignments {
         params.assign(a)?;
     }
+    let user = |e: AmblerError| blame_assignments(e, assignments);
     Ok(match file.dim {
-        4 => AnyWalker::Mech4(MechWalker::new(file, params)?),
-        6 => AnyWalker::Mech6(MechWalker::new(file, params)?),
-        8 => AnyWalker::Mech8(MechWalker::new(file, params)?),
+        4 => AnyWalker::Mech4(MechWalker::new(file, params).map_err(user)?),
+        6 => AnyWalker::Mech6(MechWalker::new(file, params).map_err(user)?),
+        8 => AnyWalker::Mech8(MechWalker::new(file, params).map_err(user)?),
         d => {
             return Err(AmblerError::Inconsistent {
                 message: format!("{}: a {d}-dimensional state is not supported", file.origin),
             });
         }
     })
+}
+
+/// An error in a quantity the file computes from its parameters, when the user changed them:
+/// said as what the user wrote (`--set mT=1e308 makes hip.mass ...`), with the file's line
+/// for reference, since the file itself parsed and worked with its defaults.
+fn blame_assignments(e: AmblerError, assignments: &[String]) -> AmblerError {
+    match e {
+        AmblerError::WalkerFile { file, line, field, message } if !assignments.is_empty() => {
+            let set: Vec<String> = assignments.iter().map(|a| format!("--set {a}")).collect();
+            AmblerError::Inconsistent {
+                message: format!(
+                    "{} makes {field} (computed at {file}:{line}) invalid: it {message}",
+                    set.join(" ")
+                ),
+            }
+        }
+        other => other,
+    }
 }

@@ -54,16 +54,18 @@ impl ParamSpec {
         ParamSpec { name, unit, default: 0.0, min: 0.0, max, open: false, kind: ParamKind::Real, description }
     }
 
-    /// The valid range as text, e.g. `(0, inf)` or `[3, 100]`.
+    /// The valid range as text, e.g. `(0, inf)` or `[3, 100]`; an infinite end is always
+    /// open (`[0, inf)`): no parameter may be infinite.
     pub fn range_text(&self) -> String {
-        let (l, r) = if self.open { ('(', ')') } else { ('[', ']') };
+        let l = if self.open || self.min.is_infinite() { '(' } else { '[' };
+        let r = if self.open || self.max.is_infinite() { ')' } else { ']' };
         let fmt = |v: f64| {
             if v.is_infinite() {
                 if v > 0.0 { "inf".to_string() } else { "-inf".to_string() }
             } else if self.kind == ParamKind::Angle {
                 format!("{:.6} rad ({:.4} deg)", v, v.to_degrees())
             } else {
-                format!("{v}")
+                crate::io::shortest(v)
             }
         };
         format!("{l}{}, {}{r}", fmt(self.min), fmt(self.max))
@@ -100,7 +102,9 @@ impl ParamSpec {
         Ok(v)
     }
 
-    /// Check a value against the kind and range.
+    /// Check a value against the kind and range. Subnormal values (nonzero, below
+    /// `f64::MIN_POSITIVE`) are refused in every range: no physical quantity is meant by them,
+    /// and they make the dynamics lose all precision.
     pub fn check(&self, v: f64) -> Result<()> {
         if !v.is_finite() || !self.contains(v) {
             return Err(AmblerError::OutOfRange {
@@ -108,6 +112,9 @@ impl ParamSpec {
                 value: v,
                 range: self.range_text(),
             });
+        }
+        if v != 0.0 && v.abs() < f64::MIN_POSITIVE {
+            return Err(AmblerError::Subnormal { name: self.name.into(), value: v });
         }
         if self.kind == ParamKind::Integer && v.fract() != 0.0 {
             return Err(AmblerError::NotAnInteger { name: self.name.into(), value: v });
@@ -224,5 +231,23 @@ mod tests {
         assert!(matches!(p.assign("m=3deg"), Err(AmblerError::NotAnAngle { .. })));
         assert!(matches!(p.assign("m=abc"), Err(AmblerError::BadNumber { .. })));
         assert!(matches!(p.assign("m"), Err(AmblerError::BadAssignment { .. })));
+    }
+
+    // issue 12: `--set pushoff_work=5e-324` reached the eigenvalue solver; `torso_mass = inf is
+    // outside its valid range [0, inf]` read as a contradiction
+    #[test]
+    fn issue_12_subnormals_refused_and_infinite_ends_open() {
+        let mut p = Params::defaults("t", SPECS);
+        assert!(matches!(p.assign("m=5e-324"), Err(AmblerError::Subnormal { .. })));
+        let e = p.assign("m=1e-310").unwrap_err().to_string();
+        assert!(e.contains("1e-310") && e.contains("2.2250738585072014e-308"), "{e}");
+        p.assign("m=1e-300").unwrap();
+        let nonneg = ParamSpec::non_negative("w", "J", f64::INFINITY, "");
+        assert_eq!(nonneg.range_text(), "[0, inf)");
+        let e = nonneg.parse("inf").unwrap_err().to_string();
+        assert!(e.contains("= inf is outside its valid range [0, inf)"), "{e}");
+        let e = nonneg.parse("-1e308").unwrap_err().to_string();
+        assert!(e.contains("= -1e308 "), "{e}");
+        assert_eq!(nonneg.parse("0").unwrap(), 0.0);
     }
 }

@@ -14,6 +14,7 @@
 use super::expr::eval;
 use super::params::{ParamKind, ParamSpec, Params};
 use crate::error::{AmblerError, Result, walker_file_error};
+use crate::io::shortest;
 use crate::mech::{LeggedSpec, Pushoff, Segment, TorsoSpec};
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -130,6 +131,9 @@ struct HipControlEntry {
 /// The hip torque laws a walker file may declare.
 const HIP_LAWS: &[&str] = &["energy-constraint"];
 
+/// Most gait seeds in a file: each one costs a Newton search and a walk of its own.
+const MAX_SEEDS: usize = 64;
+
 /// A hip torque law from a walker file's `[hip_control]`, evaluated: Asano's energy
 /// constraint (`crate::mech::HipControl`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -205,6 +209,36 @@ pub struct WalkerFile {
     doc: Doc,
 }
 
+/// The field a TOML error is about, as `table.key`: the key named by "missing field `key`"
+/// in the table the error points at, or the key on the error's line, in the table above it
+/// (`world.gravity`, `leg.mass`, `name` at the top level).
+fn toml_error_field(text: &str, line: usize, message: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    let here = lines.get(line.saturating_sub(1)).map_or("", |l| l.trim());
+    let header = |l: &str| {
+        let l = l.trim();
+        l.starts_with('[').then(|| l.trim_matches(|c| c == '[' || c == ']').trim().to_string())
+    };
+    // the table the line is in: its own header, or the nearest one above
+    let table = header(here)
+        .or_else(|| lines[..line.saturating_sub(1).min(lines.len())].iter().rev().find_map(|l| header(l)));
+    let quoted = message.split('`').nth(1).filter(|_| message.contains("field `"));
+    let key = match quoted {
+        Some(k) => Some(k.to_string()),
+        None => here.split_once('=').map(|(k, _)| k.trim().trim_matches('"').to_string()),
+    };
+    let in_table = |k: String| match &table {
+        // a missing field at the top level is reported at the start of the file
+        Some(t) if !(quoted.is_some() && header(here).is_none() && line == 1) => format!("{t}.{k}"),
+        _ => k,
+    };
+    match (key, &table) {
+        (Some(k), _) => in_table(k),
+        (None, Some(t)) => t.clone(),
+        (None, None) => "document".into(),
+    }
+}
+
 fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
 }
@@ -217,13 +251,9 @@ impl WalkerFile {
     /// Parse and check a walker file; `origin` names it in error messages.
     pub fn parse(origin: &str, text: &str) -> Result<WalkerFile> {
         let doc: Doc = toml::from_str(text).map_err(|e| {
-            let line = e.span().map_or(0, |s| line_of(text, s.start));
-            let field = text
-                .lines()
-                .nth(line.saturating_sub(1))
-                .and_then(|l| l.split_once('=').map(|(k, _)| k.trim().to_string()))
-                .unwrap_or_else(|| "(file)".into());
-            walker_file_error(origin, line, &field, e.message().trim().replace('\n', " "))
+            let line = e.span().map_or(1, |s| line_of(text, s.start));
+            let message = e.message().trim().replace('\n', " ");
+            walker_file_error(origin, line, &toml_error_field(text, line, &message), message)
         })?;
         let err = |span: std::ops::Range<usize>, field: &str, msg: String| {
             walker_file_error(origin, line_of(text, span.start), field, msg)
@@ -236,9 +266,10 @@ impl WalkerFile {
             }
         };
         let mut specs = Vec::new();
+        let mut seen = std::collections::HashSet::new();
         for p in &doc.parameter {
             let name = p.name.get_ref();
-            if specs.iter().any(|s: &ParamSpec| s.name == name) {
+            if !seen.insert(name.as_str()) {
                 return Err(err(p.name.span(), "name", format!("parameter '{name}' is given twice")));
             }
             let spec = ParamSpec {
@@ -336,6 +367,13 @@ impl WalkerFile {
         let dim = 2 * (nseg + 1 + usize::from(torso));
         let seeds = match &doc.gait {
             Some(g) => {
+                if g.seeds.get_ref().len() > MAX_SEEDS {
+                    return Err(err(
+                        g.seeds.span(),
+                        "gait.seeds",
+                        format!("{} seeds given; at most {MAX_SEEDS}", g.seeds.get_ref().len()),
+                    ));
+                }
                 for s in g.seeds.get_ref() {
                     if s.len() != dim {
                         return Err(err(
@@ -378,11 +416,13 @@ impl WalkerFile {
             Num::Number(x) => Ok(*x),
             Num::Expr(s) => eval(s, vars),
         };
-        let line = line_of(&self.text, v.span().start);
+        let line = || line_of(&self.text, v.span().start);
         match x {
             Ok(x) if x.is_finite() => Ok(x),
-            Ok(x) => Err(walker_file_error(&self.origin, line, field, format!("evaluates to {x}"))),
-            Err(m) => Err(walker_file_error(&self.origin, line, field, m)),
+            Ok(x) => {
+                Err(walker_file_error(&self.origin, line(), field, format!("evaluates to {}", shortest(x))))
+            }
+            Err(m) => Err(walker_file_error(&self.origin, line(), field, m)),
         }
     }
 
@@ -397,7 +437,7 @@ impl WalkerFile {
                 &self.origin,
                 line_of(&self.text, h.virtual_slope.span().start),
                 "hip_control.virtual_slope",
-                format!("is {slope} rad, must be in (-{half_pi}, {half_pi})"),
+                format!("is {} rad, must be in (-{half_pi}, {half_pi})", shortest(slope)),
             ));
         }
         let max_torque = self.number(&vars, &h.max_torque, "hip_control.max_torque")?;
@@ -406,7 +446,7 @@ impl WalkerFile {
                 &self.origin,
                 line_of(&self.text, h.max_torque.span().start),
                 "hip_control.max_torque",
-                format!("is {max_torque}, must be > 0 (and finite)"),
+                format!("is {}, must be > 0 (and finite)", shortest(max_torque)),
             ));
         }
         Ok(Some(HipLaw { virtual_slope: slope, max_torque }))
@@ -423,7 +463,7 @@ impl WalkerFile {
                     &self.origin,
                     line_of(&self.text, v.span().start),
                     field,
-                    format!("is {x}, must be >= 0"),
+                    format!("is {}, must be >= 0", shortest(x)),
                 ));
             }
             Ok(x)
@@ -506,7 +546,11 @@ impl WalkerFile {
             + spec.torso.as_ref().map_or(0.0, |t| t.mass);
         if total <= 0.0 {
             return Err(AmblerError::Inconsistent {
-                message: format!("{}: the walker's total mass is {total}, must be > 0", self.origin),
+                message: format!(
+                    "{}: the walker's total mass is {}, must be > 0",
+                    self.origin,
+                    shortest(total)
+                ),
             });
         }
         let v = d.validity.as_ref();
@@ -536,7 +580,7 @@ impl WalkerFile {
                 &self.origin,
                 line,
                 "pushoff.impulse",
-                format!("is {impulse}, must be >= 0 (the ground pushes on the trailing foot)"),
+                format!("is {}, must be >= 0 (the ground pushes on the trailing foot)", shortest(impulse)),
             ));
         }
         let angle = p.angle.as_ref().map_or(Ok(0.0), |a| value(a, "pushoff.angle"))?;
@@ -546,7 +590,7 @@ impl WalkerFile {
                 &self.origin,
                 line,
                 "pushoff.angle",
-                format!("is {angle} rad, must lie in (-pi/2, pi/2) from the trailing leg"),
+                format!("is {} rad, must lie in (-pi/2, pi/2) from the trailing leg", shortest(angle)),
             ));
         }
         Ok(Some(Pushoff { impulse, angle }))
