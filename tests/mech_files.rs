@@ -49,7 +49,7 @@ fn every_built_in_file_parses_and_builds() {
 fn set_works_on_any_file_parameter_and_checks_its_range() {
     assert!(build("roundfoot", &["R=0.3".into(), "slope=0.5deg".into()]).is_ok());
     let e = build("roundfoot", &["R=-1".into()]).unwrap_err().to_string();
-    assert!(e.contains("'R'") && e.contains("[0, inf]"), "{e}");
+    assert!(e.contains("'R'") && e.contains("[0, inf)"), "{e}");
     let e = build("roundfoot", &["Q=1".into()]).unwrap_err().to_string();
     assert!(e.contains("no parameter 'Q'"), "{e}");
 }

@@ -247,7 +247,7 @@ fn the_exact_jacobian_includes_the_pushoff() {
 #[test]
 fn bad_pushoff_is_a_clear_error() {
     let e = build("roundfoot", &sets(&["pushoff=-0.1"])).err().unwrap().to_string();
-    assert!(e.contains("'pushoff' = -0.1") && e.contains("[0, inf]"), "{e}");
+    assert!(e.contains("'pushoff' = -0.1") && e.contains("[0, inf)"), "{e}");
     // a [pushoff] whose impulse evaluates negative, or whose angle is off the leg's half-plane
     let base =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/roundfoot.toml")).unwrap();

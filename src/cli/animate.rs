@@ -9,6 +9,9 @@ use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Result, bail};
 
+/// Most steps in an animation (every frame is kept until the file is written).
+const MAX_STEPS: usize = 1000;
+
 pub fn run(a: &AnimateArgs) -> Result<()> {
     if !(a.fps.is_finite() && (1.0..=120.0).contains(&a.fps)) {
         bail!("--fps {} is outside its valid range [1, 120]", a.fps);
@@ -17,6 +20,13 @@ pub fn run(a: &AnimateArgs) -> Result<()> {
     if ext != "gif" && ext != "html" {
         bail!("--out {}: the animation is written as FILE.gif or FILE.html", a.out.display());
     }
+    if a.run.steps > MAX_STEPS {
+        bail!(
+            "--steps {}: an animation holds every frame in memory, so it shows at most {MAX_STEPS} steps",
+            a.run.steps
+        );
+    }
+    super::output::check_targets([Some(a.out.as_path())])?;
     let (walker, options) = prepare(&a.run)?;
     with_walker!(&walker, w => animate(w, options, a))
 }

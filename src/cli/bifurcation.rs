@@ -54,6 +54,7 @@ pub fn spaced(a: f64, b: f64, n: usize, log: bool) -> Vec<f64> {
 }
 
 pub fn run(a: &DiagramArgs) -> Result<()> {
+    super::output::check_targets([a.out.as_deref()])?;
     if !(2..=100_000).contains(&a.points) {
         bail!("--points {} is outside its valid range [2, 100000]", a.points);
     }

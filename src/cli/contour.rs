@@ -64,6 +64,7 @@ fn parse_axis<const N: usize, W: Walker<N>>(w: &W, flag: &str, text: &str, cells
 }
 
 pub fn run(a: &ContourArgs) -> Result<()> {
+    super::output::check_targets([a.out.as_deref()])?;
     let (nx, ny) = parse_grid(&a.grid, MAX_GRID_CELLS, "11x11")?;
     let walker = build(&a.walker.model, &a.walker.set)?;
     let options = integrator_options(&a.walker)?;

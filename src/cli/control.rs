@@ -35,6 +35,7 @@ pub struct ControlArgs {
 const H: f64 = 1e-6;
 
 pub fn run(args: &WalkerArgs, c: &ControlArgs) -> Result<()> {
+    super::output::check_targets([c.out.as_deref()])?;
     match (c.lqr, &c.footholds) {
         (false, None) => bail!("choose a controller: --lqr, or --footholds FILE"),
         (true, Some(_)) => bail!("--lqr and --footholds are two controllers; choose one"),

@@ -78,6 +78,7 @@ pub fn parse_range<const N: usize, W: Walker<N>>(w: &W, r: &RangeArgs) -> Result
 }
 
 pub fn run(a: &SweepArgs) -> Result<()> {
+    super::output::check_targets([a.out.as_deref()])?;
     if !a.max_period.is_power_of_two() || a.max_period > 64 {
         bail!("--max-period {} must be a power of two in [1, 64]", a.max_period);
     }

@@ -252,7 +252,10 @@ impl WalkerFile {
     pub fn parse(origin: &str, text: &str) -> Result<WalkerFile> {
         let doc: Doc = toml::from_str(text).map_err(|e| {
             let line = e.span().map_or(1, |s| line_of(text, s.start));
-            let message = e.message().trim().replace('\n', " ");
+            let mut message = e.message().trim().replace('\n', " ");
+            if message.contains("untagged enum Num") {
+                message = "is neither a number nor an expression in quotes (such as \"a + b\")".into();
+            }
             walker_file_error(origin, line, &toml_error_field(text, line, &message), message)
         })?;
         let err = |span: std::ops::Range<usize>, field: &str, msg: String| {
