@@ -11,9 +11,17 @@
 //! markers, knee and ankle at the mid-points of the epicondyle and malleolus markers. Segments:
 //! pelvis (the hip angle's reference, its axis perpendicular to the ASIS-PSIS line), thigh
 //! hip -> knee, shank knee -> ankle, foot heel -> MT2 for its angle and ankle -> MT2 as the body
-//! (Winter's definition). Each leg takes the plate its foot stands on most while the plate is
-//! loaded; the other plate's load is not added, so a foot that strays onto the other belt loses
-//! that part of its load.
+//! (Winter's definition).
+//!
+//! Loads through double support: at every analog sample each loaded plate's reaction goes to
+//! the foot nearest its centre of pressure (horizontal distance to the heel-MT2 line), and a
+//! foot's load is the sum of what it gets from every plate. On a split-belt treadmill a foot
+//! that lands partly on the other belt is thus followed onto it; while both feet share one
+//! plate the whole of its load goes to the nearer foot, so the loads are approximate then.
+//! Foot strike is where a foot's vertical load rises through the threshold. Foot off is taken
+//! from the toe's motion (its most backward position relative to the pelvis, Zeni et al. 2008),
+//! because on a split belt the end of one foot's load cannot be told from the other foot
+//! landing on the same belt; a foot with no plate under it gets both events from kinematics.
 
 use crate::biomech::anthropometry::Anthropometry;
 use crate::biomech::error::{BiomechError, Result};
@@ -70,13 +78,13 @@ pub struct TrialSettings {
 pub struct SideResult {
     pub side: Side,
     pub result: LegResult,
-    /// Zero-based plate under this foot, if any.
-    pub plate: Option<usize>,
-    /// From the plate (or from kinematics when there is no plate).
+    /// Zero-based plates this foot stood on.
+    pub plates: Vec<usize>,
+    /// From the foot's load (or from kinematics when no plate was under it).
     pub events: Vec<GaitEvent>,
     /// From the foot's kinematics (Zeni et al. 2008), always.
     pub kinematic_events: Vec<GaitEvent>,
-    /// Vertical ground reaction of this leg's plate at each frame, in body weights.
+    /// Vertical ground reaction on this foot at each frame, in body weights.
     pub vertical_grf_bw: Vec<f64>,
     /// Forward velocity of the MT2 marker at each frame [m/s].
     pub toe_velocity: Vec<f64>,
@@ -93,6 +101,9 @@ pub struct TrialResult {
     pub analog_time: Vec<f64>,
     pub total_vertical_n: Vec<f64>,
 }
+
+/// A 3-D trajectory.
+type Points = Vec<[f64; 3]>;
 
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
@@ -216,34 +227,44 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
         (0..n_analog_samples).map(|s| c3d.frame_time(0) + s as f64 / c3d.analog_rate).collect();
     let total_vertical_n: Vec<f64> =
         (0..n_analog_samples).map(|s| loads.iter().map(|l| l.force[s][2]).sum()).collect();
-    let ajc_of = |side: Side| -> Result<Vec<[f64; 3]>> {
+    let foot_line = |side: Side| -> Result<(Points, Points)> {
         let p = side.prefix();
-        let (lm, mmal) = (marker(&format!("{p}LM"))?, marker(&format!("{p}MM"))?);
-        Ok(lm.iter().zip(&mmal).map(|(a, b)| mid(*a, *b)).collect())
+        Ok((marker(&format!("{p}HEE"))?, marker(&format!("{p}MT2"))?))
     };
-    let ajc = [ajc_of(Side::Left)?, ajc_of(Side::Right)?];
-    let plate_side: Vec<Option<Side>> = loads
+    let feet = [foot_line(Side::Left)?, foot_line(Side::Right)?];
+    // Horizontal distance from q to the segment a-b.
+    let distance = |q: [f64; 3], a: [f64; 3], b: [f64; 3]| {
+        let flat = |v: [f64; 3]| sub(v, scale(up, dot(v, up)));
+        let (q, a, b) = (flat(q), flat(a), flat(b));
+        let ab = sub(b, a);
+        let w = (dot(sub(q, a), ab) / dot(ab, ab)).clamp(0.0, 1.0);
+        let d = sub(q, add(a, scale(ab, w)));
+        dot(d, d).sqrt()
+    };
+    // owner[plate][sample]: 0 left, 1 right, 2 unloaded.
+    let owner: Vec<Vec<u8>> = loads
         .iter()
         .map(|l| {
-            let mut votes = [0usize; 2];
-            for (s, cop) in l.cop.iter().enumerate() {
-                let frame = (s / per_frame).min(n - 1);
-                if !cop[0].is_finite() {
-                    continue;
-                }
-                let d = |a: &[f64; 3]| {
-                    let r = sub(scale(*cop, to_m), *a);
-                    let h = sub(r, scale(up, dot(r, up)));
-                    dot(h, h)
-                };
-                let k = if d(&ajc[0][frame]) <= d(&ajc[1][frame]) { 0 } else { 1 };
-                votes[k] += 1;
-            }
-            match votes {
-                [0, 0] => None,
-                [l, r] if l >= r => Some(Side::Left),
-                _ => Some(Side::Right),
-            }
+            l.cop
+                .iter()
+                .enumerate()
+                .map(|(s, cop)| {
+                    if !cop[0].is_finite() {
+                        return 2;
+                    }
+                    let frame = (s / per_frame).min(n - 1);
+                    let c = scale(*cop, to_m);
+                    let dl = distance(c, feet[0].0[frame], feet[0].1[frame]);
+                    let dr = distance(c, feet[1].0[frame], feet[1].1[frame]);
+                    if dl.is_nan() && dr.is_nan() {
+                        2
+                    } else if dr.is_nan() || dl <= dr {
+                        0
+                    } else {
+                        1
+                    }
+                })
+                .collect()
         })
         .collect();
 
@@ -260,37 +281,42 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
         let toe = marker(&format!("{p}MT2"))?;
         let hip_t = track(&hjc[si], &format!("{} hip joint centre", side.name()))?;
         let knee_t = track(&kjc, &format!("{} knee joint centre", side.name()))?;
-        let ankle_t = track(&ajc[si], &format!("{} ankle joint centre", side.name()))?;
+        let ajc: Vec<[f64; 3]> = marker(&format!("{p}LM"))?
+            .iter()
+            .zip(&marker(&format!("{p}MM"))?)
+            .map(|(a, b)| mid(*a, *b))
+            .collect();
+        let ankle_t = track(&ajc, &format!("{} ankle joint centre", side.name()))?;
         let heel_t = track(&heel, &format!("{p}HEE"))?;
         let toe_t = track(&toe, &format!("{p}MT2"))?;
-        let plate = plate_side.iter().position(|s| *s == Some(side));
+        let plates: Vec<usize> =
+            (0..loads.len()).filter(|&k| owner[k].iter().any(|&o| o as usize == si)).collect();
         let mut load = vec![[0.0; 3]; n];
         let mut vertical_grf_bw = vec![0.0; n];
         let mut events = Vec::new();
-        if let Some(k) = plate {
-            let l = &loads[k];
-            // Sagittal force and its moment about the origin, zero while the plate is unloaded.
-            let mut ch = [Vec::new(), Vec::new(), Vec::new()];
-            for s in 0..n_analog_samples {
-                let (fx, fy, mz) = if l.cop[s][0].is_finite() {
+        if !plates.is_empty() {
+            // This foot's sagittal force and its moment about the origin, and its vertical force.
+            let mut ch =
+                [vec![0.0; n_analog_samples], vec![0.0; n_analog_samples], vec![0.0; n_analog_samples]];
+            let mut fz = vec![0.0; n_analog_samples];
+            for &k in &plates {
+                let l = &loads[k];
+                for s in (0..n_analog_samples).filter(|&s| owner[k][s] as usize == si) {
                     let fs = project(l.force[s]);
                     let c = project(scale(l.cop[s], to_m));
-                    (fs[0], fs[1], c[0] * fs[1] - c[1] * fs[0])
-                } else {
-                    (0.0, 0.0, 0.0)
-                };
-                ch[0].push(fx / mass);
-                ch[1].push(fy / mass);
-                ch[2].push(mz / mass);
+                    ch[0][s] += fs[0] / mass;
+                    ch[1][s] += fs[1] / mass;
+                    ch[2][s] += (c[0] * fs[1] - c[1] * fs[0]) / mass;
+                    fz[s] += l.force[s][2];
+                }
             }
             let filtered: Vec<Vec<f64>> =
                 ch.iter().map(|c| lowpass(&analog_time, c, f.cutoff_hz, f.start).y).collect();
             for i in 0..n {
                 let s = (i * per_frame).min(n_analog_samples.saturating_sub(1));
                 load[i] = [filtered[0][s], filtered[1][s], filtered[2][s]];
-                vertical_grf_bw[i] = l.force[s][2] / (mass * GRAVITY);
+                vertical_grf_bw[i] = fz[s] / (mass * GRAVITY);
             }
-            let fz: Vec<f64> = l.force.iter().map(|v| v[2]).collect();
             events = force_events(&analog_time, &fz, settings.fz_threshold, 0.05);
         }
         let leg = LegTracks {
@@ -309,14 +335,19 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
         let heel_rel: Vec<f64> = heel_t.p.iter().zip(&pelvis_x).map(|(q, px)| q[0] - px).collect();
         let toe_rel: Vec<f64> = toe_t.p.iter().zip(&pelvis_x).map(|(q, px)| q[0] - px).collect();
         let kin = kinematic_events(&time, &heel_rel, &toe_rel, 0.3);
-        if plate.is_none() {
+        if plates.is_empty() {
             events = kin.clone();
+        } else {
+            // Foot off from the toe's motion (see the module notes); foot strike from the load.
+            events.retain(|e| e.kind == EventKind::FootStrike);
+            events.extend(kin.iter().filter(|e| e.kind == EventKind::FootOff).cloned());
+            events.sort_by(|a, b| a.time.total_cmp(&b.time));
         }
         let toe_velocity = toe_t.v.iter().map(|v| v[0]).collect();
         sides.push(SideResult {
             side,
             result,
-            plate,
+            plates,
             events,
             kinematic_events: kin,
             vertical_grf_bw,

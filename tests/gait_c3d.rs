@@ -1,0 +1,289 @@
+//! The C3D reader and the sagittal model on a real split-belt treadmill trial
+//! (data/gaitalytics_treadmill_c3d: gaitalytics 0.2.2, Vicon Nexus 2.14, subject SI02).
+
+mod gait_support;
+
+use ambler::biomech::anthropometry::Anthropometry;
+use ambler::biomech::cycle_normalise::{mean_and_sd, per_stride, stance_percent, strides};
+use ambler::biomech::events::{EventKind, times};
+use ambler::biomech::io::table::read_csv;
+use ambler::biomech::io::{C3d, force_plates, plate_load};
+use ambler::biomech::leg2d::FilterSettings;
+use ambler::biomech::signal::PassStart;
+use ambler::biomech::trial::{Side, TrialResult, TrialSettings, c3d_inverse};
+use gait_support::{data, shared};
+use std::sync::OnceLock;
+
+fn trial_file() -> C3d {
+    C3d::read(&data("gaitalytics_treadmill_c3d/treadmill_events.c3d")).unwrap()
+}
+
+fn trial() -> &'static (C3d, TrialResult) {
+    static T: OnceLock<(C3d, TrialResult)> = OnceLock::new();
+    T.get_or_init(|| {
+        let c = trial_file();
+        let s = TrialSettings {
+            filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
+            anthro: Anthropometry::winter(),
+            mass_kg: None,
+            fz_threshold: 20.0,
+            sides: vec![Side::Left, Side::Right],
+        };
+        let r = c3d_inverse(&c, &s).unwrap();
+        (c, r)
+    })
+}
+
+const MARKERS: [&str; 26] = [
+    "LASIS", "RASIS", "LPSIS", "RPSIS", "LLTHI", "LLEK", "LMEK", "LLSHA", "LLM", "LMM", "LHEE", "LMT2",
+    "LMT5", "RLTHI", "RLEK", "RMEK", "RLSHA", "RLM", "RMM", "RHEE", "RMT2", "RMT5", "C7", "T10", "XIPH",
+    "JN",
+];
+
+/// `v` rounded to 10 significant digits, as the ezc3d CSVs print coordinates.
+fn ten_digits(v: f64) -> f64 {
+    format!("{v:.9e}").parse().unwrap()
+}
+
+fn check_markers(c: &C3d, csv: &std::path::Path) -> usize {
+    let t = read_csv(csv).unwrap();
+    let time = t.column("time_s").unwrap();
+    let mut n = 0;
+    for m in MARKERS {
+        let traj = c.point(m).unwrap();
+        for (k, axis) in ["X", "Y", "Z"].iter().enumerate() {
+            let col = t.column(&format!("{m}_{axis}_mm")).unwrap();
+            for (r, &v) in col.iter().enumerate() {
+                let frame = ((time[r] - c.frame_time(0)) * c.point_rate).round() as usize;
+                let mine = traj[frame][k];
+                // ezc3d's value printed to 10 significant digits: equal to within 1e-9 mm.
+                assert!((ten_digits(mine) - v).abs() <= 1e-9, "{m} {axis} frame {frame}: {mine} vs {v}");
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn markers_equal_ezc3d() {
+    let c = trial_file();
+    assert_eq!((c.n_frames, c.point_rate, c.first_frame, c.n_points()), (1206, 100.0, 44, 124));
+    assert_eq!(c.point_units, "mm");
+    assert_eq!(
+        check_markers(&c, &data("gaitalytics_treadmill_c3d/ezc3d_markers_every10th.csv")),
+        26 * 3 * 121
+    );
+    if let Some(full) = shared("gaitalytics_treadmill_c3d/markers_100hz.csv") {
+        assert_eq!(check_markers(&c, &full), 26 * 3 * 1206);
+    }
+}
+
+fn check_plates(c: &C3d, csv: &std::path::Path) -> usize {
+    let t = read_csv(csv).unwrap();
+    let time = t.column("time_s").unwrap();
+    let plates = force_plates(c).unwrap();
+    let mut n = 0;
+    for (p, plate) in plates.iter().enumerate() {
+        let load = plate_load(c, plate, 20.0);
+        let col = |q: &str| t.column(&format!("FP{}_{q}", p + 1)).unwrap();
+        let (fz, fx, fy) = (col("Fz_N"), col("Fx_N"), col("Fy_N"));
+        let (cx, cy, cz, tz) = (col("COPx_mm"), col("COPy_mm"), col("COPz_mm"), col("Tz_Nmm"));
+        for r in 0..time.len() {
+            let s = ((time[r] - c.frame_time(0)) * c.analog_rate).round() as usize;
+            // The CSV prints 3 decimals: agreement to half a unit of the last digit.
+            let close = |a: f64, b: f64| (a - b).abs() <= 5e-4 + 1e-6 * b.abs();
+            let f = load.force[s];
+            assert!(
+                close(f[0], fx[r]) && close(f[1], fy[r]) && close(f[2], fz[r]),
+                "plate {} sample {s}: {f:?}",
+                p + 1
+            );
+            if fz[r] > 20.0 {
+                let cop = load.cop[s];
+                assert!(
+                    close(cop[0], cx[r]) && close(cop[1], cy[r]) && close(cop[2], cz[r]),
+                    "COP {s}: {cop:?}"
+                );
+                assert!(close(load.free_moment[s], tz[r]), "Tz {s}: {} vs {}", load.free_moment[s], tz[r]);
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn force_plates_give_ezc3d_force_cop_and_free_moment_in_lab_axes() {
+    let c = trial_file();
+    assert_eq!((c.analog_rate, c.n_analog(), c.analog_per_frame()), (1000.0, 24, 10));
+    let plates = force_plates(&c).unwrap();
+    assert_eq!(plates.len(), 2);
+    assert!(check_plates(&c, &data("gaitalytics_treadmill_c3d/ezc3d_grf_cop_every10th.csv")) > 1000);
+    if let Some(full) = shared("gaitalytics_treadmill_c3d/grf_cop_lab_1000hz.csv") {
+        assert!(check_plates(&c, &full) > 10_000);
+    }
+}
+
+/// Mean over strides, at 0..=100 %, of `ours` and of the Nexus output `nexus` (column `k`).
+fn mean_cycles(time: &[f64], strikes: &[f64], ours: &[f64], nexus: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let st = strides(time, strikes);
+    let avg = |x: &[f64]| {
+        let c = per_stride(time, x, &st, 101);
+        (0..101).map(|k| c.iter().map(|v| v[k]).sum::<f64>() / c.len() as f64).collect::<Vec<f64>>()
+    };
+    (avg(ours), avg(nexus))
+}
+
+fn side(side: Side) -> &'static ambler::biomech::trial::SideResult {
+    trial().1.sides.iter().find(|s| s.side == side).unwrap()
+}
+
+fn peak(v: &[f64], from: usize, to: usize) -> f64 {
+    v[from..to].iter().cloned().fold(f64::MIN, f64::max)
+}
+
+#[test]
+fn events_agree_with_the_files_event_group() {
+    // The trial's own EVENT group (events.csv): 11 foot strikes and 11 foot offs per side,
+    // written at the 10 ms frame times.
+    let (c, _) = trial();
+    assert_eq!(c.events.len(), 43);
+    for s in [Side::Left, Side::Right] {
+        let ours = &side(s).events;
+        for kind in [EventKind::FootStrike, EventKind::FootOff] {
+            let mine = times(ours, kind);
+            let theirs: Vec<f64> = c
+                .events
+                .iter()
+                .filter(|e| e.context == s.context() && e.label == kind.label())
+                .map(|e| e.time)
+                .collect();
+            assert!(theirs.len() >= 10, "{s:?} {kind:?}: {theirs:?}");
+            // The toe-motion detector needs 0.3 s on either side.
+            let (t0, t1) = (c.frame_time(0) + 0.3, c.frame_time(c.n_frames - 1) - 0.3);
+            let gaps: Vec<f64> = theirs
+                .iter()
+                .filter(|t| (t0..=t1).contains(*t))
+                .map(|t| mine.iter().map(|m| (m - t).abs()).fold(f64::MAX, f64::min))
+                .collect();
+            // Foot strike from the load (20 N), foot off from the toe's motion: on average within
+            // 15 ms of Nexus (1.5 frames), each within 40 ms (one right strike lands first on the
+            // left belt beside the left foot).
+            let (mean, _) = mean_and_sd(&gaps);
+            let worst = gaps.iter().cloned().fold(0.0, f64::max);
+            assert!(
+                gaps.len() >= 9 && mean <= 0.015 && worst <= 0.04,
+                "{s:?} {kind:?}: mean {mean:.4} s, worst {worst:.4} s"
+            );
+        }
+    }
+}
+
+#[test]
+fn stride_time_stance_and_belt_speed_match_the_trial() {
+    // data/gaitalytics_treadmill_c3d README: stride 1.133 +/- 0.010 s; stance 62.3 % (left),
+    // 63.2 % (right); belt speed 1.10 m/s (MT5 in mid-stance, 1.100-1.104).
+    for s in [Side::Left, Side::Right] {
+        let r = side(s);
+        let st = strides(&r.result.time, &times(&r.events, EventKind::FootStrike));
+        assert!(st.len() >= 9, "{s:?}: {} strides", st.len());
+        let (stride, _) = mean_and_sd(&st.iter().map(|(a, b)| b - a).collect::<Vec<_>>());
+        assert!((stride - 1.133).abs() < 0.01, "{s:?} stride {stride}");
+        let (stance, _) = mean_and_sd(&stance_percent(&st, &times(&r.events, EventKind::FootOff)));
+        assert!((61.5..=64.5).contains(&stance), "{s:?} stance {stance} %");
+        // Mid-stance: half way between foot strike and foot off; the foot moves with the belt.
+        let offs = times(&r.events, EventKind::FootOff);
+        let speeds: Vec<f64> = st
+            .iter()
+            .filter_map(|&(a, b)| offs.iter().find(|&&o| o > a && o < b).map(|o| 0.5 * (a + o)))
+            .map(|t| -r.toe_velocity[((t - r.result.time[0]) * 100.0).round() as usize])
+            .collect();
+        let (v, _) = mean_and_sd(&speeds);
+        assert!((v - 1.10).abs() < 0.015, "{s:?} belt speed {v}");
+    }
+}
+
+#[test]
+fn vertical_force_over_whole_strides_is_body_weight() {
+    // README: both plates' vertical force averaged over whole strides (first to last right foot
+    // strike) is 1.009 BW, BW = 55.33 kg x 9.81.
+    let (_, r) = trial();
+    let strikes = times(&side(Side::Right).events, EventKind::FootStrike);
+    let (a, b) = (strikes[0], *strikes.last().unwrap());
+    let v: Vec<f64> = r
+        .analog_time
+        .iter()
+        .zip(&r.total_vertical_n)
+        .filter(|(t, _)| **t >= a && **t < b)
+        .map(|(_, f)| *f)
+        .collect();
+    let bw = v.iter().sum::<f64>() / v.len() as f64 / (r.mass_kg * 9.81);
+    assert!((bw - 1.009).abs() < 0.002, "{bw}");
+    assert!((r.mass_kg - 55.326).abs() < 1e-3);
+}
+
+#[test]
+fn knee_angle_follows_nexus_plug_in_gait() {
+    // Nexus PiG (the trial's LKneeAngles / RKneeAngles, X = flexion): peak swing flexion
+    // 71.0 +/- 0.7 deg left and 73.5 +/- 1.0 deg right (README). The sagittal projection with
+    // joint centres from the epicondyle markers sits lower by a near-constant offset (PiG's
+    // knee minimum is 8.8 / 10.1 deg, ours about 0 / 2): the peak agrees within 6.5 deg,
+    // the swing range (peak - minimum of the mean cycle) within 4 deg and the shape to r > 0.98.
+    let (c, _) = trial();
+    for (s, nexus_peak) in [(Side::Left, 71.0), (Side::Right, 73.5)] {
+        let r = side(s);
+        let strikes = times(&r.events, EventKind::FootStrike);
+        let knee: Vec<f64> = r.result.angle[1].iter().map(|a| a.to_degrees()).collect();
+        let nx: Vec<f64> =
+            c.point(&format!("{}KneeAngles", s.prefix())).unwrap().iter().map(|p| p[0]).collect();
+        let (o, n) = mean_cycles(&r.result.time, &strikes, &knee, &nx);
+        let (po, pn) = (peak(&o, 0, 101), peak(&n, 0, 101));
+        assert!((pn - nexus_peak).abs() < 1.0, "{s:?}: Nexus mean-cycle peak {pn}");
+        assert!((po - nexus_peak).abs() < 6.5, "{s:?}: peak {po} vs {nexus_peak}");
+        let range = |v: &[f64]| peak(v, 0, 101) - v.iter().cloned().fold(f64::MAX, f64::min);
+        assert!((range(&o) - range(&n)).abs() < 4.0, "{s:?}: range {} vs {}", range(&o), range(&n));
+        assert!(correlation(&o, &n) > 0.98, "{s:?}: r = {}", correlation(&o, &n));
+    }
+}
+
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let (ma, mb) = (a.iter().sum::<f64>() / a.len() as f64, b.iter().sum::<f64>() / b.len() as f64);
+    let c: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    c / (a.iter().map(|x| (x - ma).powi(2)).sum::<f64>().sqrt()
+        * b.iter().map(|y| (y - mb).powi(2)).sum::<f64>().sqrt())
+}
+
+#[test]
+fn sagittal_moments_follow_nexus_plug_in_gait() {
+    // Nexus PiG moments (N mm/kg, X = sagittal; hip and knee extensor positive, ankle
+    // plantarflexor positive; ours: hip and knee flexor positive). Nexus gives each belt's plate
+    // to one foot, so its moments are compared in single support (12-48 % of the mean cycle),
+    // where no foot shares a belt. Peak ankle plantarflexor moment within 20 %; peak knee and hip
+    // extensor moments within 30 % (3-D PiG against a planar model); stance curves (0-60 %)
+    // correlated, r > 0.85 at the ankle and r > 0.7 at the knee and hip.
+    let (c, _) = trial();
+    for s in [Side::Left, Side::Right] {
+        let r = side(s);
+        let strikes = times(&r.events, EventKind::FootStrike);
+        for (j, name, sign, tol, r_min) in
+            [(2, "Ankle", 1.0, 0.20, 0.85), (1, "Knee", -1.0, 0.30, 0.7), (0, "Hip", -1.0, 0.30, 0.7)]
+        {
+            let nx: Vec<f64> = c
+                .point(&format!("{}{name}Moment", s.prefix()))
+                .unwrap()
+                .iter()
+                .map(|p| p[0] / 1000.0)
+                .collect();
+            let ours: Vec<f64> = r.result.moment[j].iter().map(|m| sign * m).collect();
+            let (o, n) = mean_cycles(&r.result.time, &strikes, &ours, &nx);
+            let (po, pn) = (peak(&o, 12, 48), peak(&n, 12, 48));
+            assert!(((po - pn) / pn).abs() < tol, "{s:?} {name}: peak {po:.3} vs Nexus {pn:.3}");
+            assert!(
+                correlation(&o[..60], &n[..60]) > r_min,
+                "{s:?} {name}: r = {}",
+                correlation(&o[..60], &n[..60])
+            );
+        }
+    }
+}
