@@ -4,8 +4,10 @@
 //!
 //! `cargo bench --bench multibody`
 
+// the checks index vectors by row and column, as the equations do
+#![allow(clippy::needless_range_loop)]
+
 #[path = "../tests/support/random_tree.rs"]
-#[allow(dead_code)]
 mod random_tree;
 
 use ambler::mech::multibody::spatial::Transform;

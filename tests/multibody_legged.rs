@@ -5,6 +5,9 @@
 //! phase; and the compass gait's tree equals the closed form of Goswami, Thuilot & Espiau
 //! (1998).
 
+// the checks index vectors by row and column, as the equations do
+#![allow(clippy::needless_range_loop)]
+
 use ambler::hybrid::HybridModel;
 use ambler::mech::multibody::{
     Constraint, Data, LeggedTree, angular_acceleration, angular_velocity, constrained_dynamics, energy,
@@ -86,7 +89,7 @@ fn check<const N: usize>(name: &str, model: &Model) {
     let (nq, nv) = (tree.model.nq, tree.model.nv);
     let mut d = Data::<f64>::new(&tree.model);
     let (mut q, mut v) = (vec![0.0; nq], vec![0.0; nv]);
-    for x0 in states::<N>(0.318_309_886) {
+    for x0 in states::<N>(0.271_828) {
         for phase in 0..model.phases.len() {
             let x = in_phase(model, phase, &x0);
             // mass matrix and bias

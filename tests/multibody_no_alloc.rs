@@ -2,6 +2,9 @@
 //! CRBA, ABA, CRBA + Cholesky, constrained dynamics, the impulse solve, energy and
 //! momentum, on a spatial 12-body tree in `f64` and in dual numbers.
 
+// the checks index vectors by row and column, as the equations do
+#![allow(clippy::needless_range_loop)]
+
 #[path = "support/random_tree.rs"]
 mod random_tree;
 

@@ -2,6 +2,9 @@
 //! random states): the invariants of Featherstone 2008 and an independent Lagrangian
 //! formulation evaluated with dual numbers.
 
+// the checks index vectors by row and column, as the equations do
+#![allow(clippy::needless_range_loop)]
+
 #[path = "support/random_tree.rs"]
 mod random_tree;
 

@@ -13,8 +13,9 @@ pub fn cholesky<T: Real>(a: &[T], l: &mut [T], n: usize, what: &'static str) -> 
         for k in 0..j {
             d -= l[j * n + k] * l[j * n + k];
         }
-        if !(d.re() > 0.0) {
-            return Err(MultibodyError::NotPositiveDefinite { what, pivot: j, size: n, value: d.re() });
+        let pivot = d.re();
+        if pivot.is_nan() || pivot <= 0.0 {
+            return Err(MultibodyError::NotPositiveDefinite { what, pivot: j, size: n, value: pivot });
         }
         let djj = d.sqrt();
         l[j * n + j] = djj;

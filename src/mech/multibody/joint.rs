@@ -2,7 +2,7 @@
 //! motion subspace `S` (successor coordinates), the joint velocity `v_J = S q'` and the
 //! velocity-product term `c_J` (the apparent derivative of `S` times `q'`).
 
-use super::spatial::{Motion, Transform, V3, cross, lift, rotation_about, rotation_of_quaternion};
+use super::spatial::{Motion, Transform, V3, cross, lift, rotation_about_axis, rotation_of_quaternion};
 use crate::real::{Real, c};
 
 /// How a joint moves its body relative to the joint frame on the parent.
@@ -68,7 +68,7 @@ pub fn joint_state<T: Real>(kind: &JointKind, q: &[T], v: &[T]) -> JointState<T>
         JointKind::Revolute { axis } => {
             let a: V3<T> = lift(axis);
             s[0] = Motion { ang: a, lin: [c(0.0); 3] };
-            (Transform { rot: rotation_about(a, q[0]), trans: [c(0.0); 3] }, z)
+            (Transform { rot: rotation_about_axis(axis, q[0]), trans: [c(0.0); 3] }, z)
         }
         JointKind::Prismatic { axis } => {
             let a: V3<T> = lift(axis);
@@ -82,7 +82,7 @@ pub fn joint_state<T: Real>(kind: &JointKind, q: &[T], v: &[T]) -> JointState<T>
             )
         }
         JointKind::Planar => {
-            let e = rotation_about([c(0.0), c(0.0), c(1.0)], q[2]);
+            let e = rotation_about_axis([0.0, 0.0, 1.0], q[2]);
             // the parent-frame translation rates in body axes: columns E e_x, E e_y
             s[0].lin = [e[0][0], e[1][0], e[2][0]];
             s[1].lin = [e[0][1], e[1][1], e[2][1]];

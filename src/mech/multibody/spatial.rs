@@ -80,15 +80,29 @@ pub fn skew<T: Real>(a: V3<T>) -> M3<T> {
 }
 
 /// The coordinate transform `E` of a frame turned by `angle` about the unit `axis`
-/// (Featherstone 2008, eq. 2.27: the transpose of the rotation matrix, Rodrigues' formula).
+/// (Featherstone 2008, eq. 2.27): `E = R^T = c 1 - s [a]x + (1 - c) a a^T` (Rodrigues).
 pub fn rotation_about<T: Real>(axis: V3<T>, angle: T) -> M3<T> {
     let (s, co) = angle.sin_cos();
-    let one_c = c::<T>(1.0) - co;
-    let k = skew(axis);
-    // R = I + s K + (1 - c) K^2, E = R^T
-    let k2 = mat_mul(&k, &k);
-    let i3 = identity3::<T>();
-    std::array::from_fn(|i| std::array::from_fn(|j| i3[j][i] + k[j][i] * s + k2[j][i] * one_c))
+    let t = c::<T>(1.0) - co;
+    let [a0, a1, a2] = axis;
+    [
+        [co + t * a0 * a0, t * a0 * a1 + s * a2, t * a0 * a2 - s * a1],
+        [t * a0 * a1 - s * a2, co + t * a1 * a1, t * a1 * a2 + s * a0],
+        [t * a0 * a2 + s * a1, t * a1 * a2 - s * a0, co + t * a2 * a2],
+    ]
+}
+
+/// [`rotation_about`] a constant axis (fewer operations on dual numbers).
+#[inline]
+pub fn rotation_about_axis<T: Real>(axis: [f64; 3], angle: T) -> M3<T> {
+    let (s, co) = angle.sin_cos();
+    let t = c::<T>(1.0) - co;
+    let [a0, a1, a2] = axis;
+    [
+        [co + t * (a0 * a0), t * (a0 * a1) + s * a2, t * (a0 * a2) - s * a1],
+        [t * (a0 * a1) - s * a2, co + t * (a1 * a1), t * (a1 * a2) + s * a0],
+        [t * (a0 * a2) + s * a1, t * (a1 * a2) - s * a0, co + t * (a2 * a2)],
+    ]
 }
 
 /// The coordinate transform `E = R^T` of the unit quaternion `(w, x, y, z)` whose rotation
@@ -381,6 +395,20 @@ mod tests {
         // composing transforms
         let y = Transform { rot: rotation_about([0.0, 0.0, 1.0], -0.4), trans: [0.5, 0.1, 0.0] };
         close(&y.compose(&x).apply_motion(&v).to_array(), &y.apply_motion(&x.apply_motion(&v)).to_array());
+    }
+
+    #[test]
+    fn rotation_about_z_is_featherstones_rz() {
+        let (s, co) = 0.4f64.sin_cos();
+        let e = rotation_about_axis([0.0, 0.0, 1.0], 0.4);
+        close(&e[0], &[co, s, 0.0]);
+        close(&e[1], &[-s, co, 0.0]);
+        close(&e[2], &[0.0, 0.0, 1.0]);
+        let g = rotation_about([0.0, 0.6, 0.8], 0.4);
+        let h = rotation_about_axis([0.0, 0.6, 0.8], 0.4);
+        for k in 0..3 {
+            close(&g[k], &h[k]);
+        }
     }
 
     #[test]
