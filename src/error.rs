@@ -37,6 +37,8 @@ pub enum AmblerError {
     NoControlAuthority { input: String, what: String, derivative: f64 },
     #[error("footholds file, line {line}: '{text}' {reason}")]
     BadFoothold { line: usize, text: String, reason: String },
+    #[error("terrain: {message}")]
+    BadTerrain { message: String },
     #[error("contour grid, {axis}: {message}")]
     BadGrid { axis: String, message: String },
     #[error("cannot read the walker file '{path}': {reason}")]

@@ -51,6 +51,14 @@ pub enum Command {
     Contour(super::contour::ContourArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
+    /// Rough terrain by Monte Carlo: walkers from a gait until they fall; mean steps to
+    /// failure with its interval, and the causes.
+    Passage(super::passage::PassageArgs),
+    /// Rough terrain by Byl & Tedrake's Markov chain: second eigenvalue, mean steps to
+    /// failure and the metastable distribution on a grid.
+    Metastable(super::metastable::MetastableArgs),
+    /// Mean steps to failure against terrain roughness, by the chain, Monte Carlo or both.
+    Roughness(super::roughness::RoughnessArgs),
     /// Step-to-step control of a gait by one input (any parameter, changed between steps):
     /// discrete LQR, or footfall control onto footholds.
     Control {

@@ -62,7 +62,7 @@ pub struct BasinArgs {
     pub keep_checkpoint: bool,
 }
 
-fn parse_axis<const N: usize, W: Walker<N>>(w: &W, flag: &str, text: &str, cells: usize) -> Result<Axis> {
+pub fn parse_axis<const N: usize, W: Walker<N>>(w: &W, flag: &str, text: &str, cells: usize) -> Result<Axis> {
     let names = w.state_names();
     let parts: Vec<&str> = text.split(':').collect();
     let [name, lo, hi] = parts[..] else {

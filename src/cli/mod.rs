@@ -8,14 +8,18 @@ mod contour;
 mod control;
 mod cycle;
 mod grid;
+mod metastable;
 mod models;
 mod output;
+mod passage;
 mod plot;
 mod progress;
 mod report;
+mod roughness;
 mod simulate;
 mod start;
 mod sweep;
+mod terrain;
 
 pub use args::{AnimateArgs, Cli, Command, ReportArgs, RunArgs, SimulateArgs, WalkerArgs};
 
@@ -35,6 +39,9 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bifurcation(a) => bifurcation::run(&a),
         Command::Basin(a) => basin::run(&a),
         Command::Contour(a) => contour::run(&a),
+        Command::Passage(a) => passage::run(&a),
+        Command::Metastable(a) => metastable::run(&a),
+        Command::Roughness(a) => roughness::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

@@ -7,10 +7,14 @@ mod continuation;
 mod contour;
 mod corrector;
 mod eigen;
+mod first_passage;
 mod gaits;
+mod markov;
 mod newton;
+mod rough_stride;
 mod scaling;
 mod stride;
+pub mod terrain;
 
 pub use basin::{
     Attractor, Axis, BasinSpec, Cell, CellOutcome, MAX_PERIOD, basin, classify, gait_attractors,
@@ -24,8 +28,12 @@ pub use continuation::{
 };
 pub use contour::{ContourCell, ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour};
 pub use eigen::{MARGINAL, Mode, is_stable, modes, spectral_radius};
+pub use first_passage::{Passage, PassageSpec, PassageStats, first_passage, histogram, walk};
 pub use gaits::{Gait, GaitSearch, collision_loss, find_gaits, gait_from_fixed_point};
+pub use markov::{ChainSpec, Metastable, NodeWalkers, Row, metastable, transition_row, transition_rows};
 pub use nalgebra::Complex;
 pub use newton::{FixedPoint, NewtonOptions, fixed_point};
+pub use rough_stride::{RoughStride, SLOPE, check_tiltable, fall_cause};
 pub use scaling::{PowerLaw, fit_power_law};
 pub use stride::{Stride, StrideFailure, StrideMap};
+pub use terrain::{Nodes, Roughness, Terrain};

@@ -36,7 +36,6 @@ pub struct StrideMap<'a, W, const N: usize> {
     pub walker: &'a W,
     plain: Integrator,
     with_sens: Integrator,
-    time_limit: f64,
 }
 
 impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
@@ -45,7 +44,6 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
             walker,
             plain: Integrator::new(options, N),
             with_sens: Integrator::new(options, N + N * N),
-            time_limit: walker.step_time_limit(),
         }
     }
 
@@ -59,10 +57,26 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
         self.run(x, true)
     }
 
+    /// `P(x)` of another walker of the same kind (the same walker on another slope, for
+    /// rough terrain), with this map's integrators.
+    pub fn stride_of(&mut self, walker: &W, x: &[f64; N]) -> Result<Stride<N>, StrideFailure> {
+        self.run_walker(walker, x, false)
+    }
+
     fn run(&mut self, x: &[f64; N], sensitivities: bool) -> Result<Stride<N>, StrideFailure> {
-        let opts = StepOptions { time_limit: self.time_limit, sample_dt: None, sensitivities };
+        self.run_walker(self.walker, x, sensitivities)
+    }
+
+    fn run_walker(
+        &mut self,
+        walker: &W,
+        x: &[f64; N],
+        sensitivities: bool,
+    ) -> Result<Stride<N>, StrideFailure> {
+        let time_limit = walker.step_time_limit();
+        let opts = StepOptions { time_limit, sample_dt: None, sensitivities };
         let integ = if sensitivities { &mut self.with_sens } else { &mut self.plain };
-        let res = run_step(self.walker, integ, x, &opts);
+        let res = run_step(walker, integ, x, &opts);
         match res.end {
             StepEnd::HeelStrike { time, pre, post, jacobian } => {
                 Ok(Stride { next: post, pre, period: time, switch_loss: switch_loss(&res.events), jacobian })
@@ -70,9 +84,7 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
             StepEnd::Fell { guard, time, .. } => {
                 Err(StrideFailure(Outcome::Fell { guard: guard.into(), step: 0, time }))
             }
-            StepEnd::TimeLimit { .. } => {
-                Err(StrideFailure(Outcome::NoHeelStrike { step: 0, time_limit: self.time_limit }))
-            }
+            StepEnd::TimeLimit { .. } => Err(StrideFailure(Outcome::NoHeelStrike { step: 0, time_limit })),
             StepEnd::NonFinite { time } => Err(StrideFailure(Outcome::NonFinite { step: 0, time })),
             StepEnd::Integrator(e) => {
                 Err(StrideFailure(Outcome::IntegratorFailed { step: 0, message: e.to_string() }))

@@ -6,6 +6,7 @@ mod analysis;
 mod animation;
 mod contour;
 mod eigen;
+mod terrain;
 mod timeline;
 mod trajectory;
 
@@ -13,5 +14,6 @@ pub use analysis::{basin_map, continuation_figure, diagram_figure, multiplier_fi
 pub use animation::walker_animation;
 pub use contour::{CONTOUR_BANDS, contour_map};
 pub use eigen::eigenvalue_figure;
+pub use terrain::{metastable_map, mfpt_figure, survival_figure};
 pub use timeline::{Timeline, timeline};
 pub use trajectory::{angles_figure, grf_figure, hip_path_figure, phase_figure};

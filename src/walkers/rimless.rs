@@ -148,6 +148,10 @@ impl Walker<2> for RimlessWheel {
             (1..=count).map(|i| format!("rolling-{i}")).collect()
         }
     }
+    /// `theta` is measured from the slope normal.
+    fn turn_ground(&self, x: &[f64; 2], by: f64) -> [f64; 2] {
+        [x[0] + by, x[1]]
+    }
     /// Just after a spoke strike the new stance spoke is at `theta = alpha`, unless given.
     fn complete_on_section(&self, x: &mut [f64; 2], given: &[bool; 2]) {
         if !given[0] {

@@ -379,6 +379,10 @@ impl Walker<4> for SimplestWalker {
     fn step_time_limit(&self) -> f64 {
         20.0
     }
+    /// `theta` is measured from the slope normal, `phi` between the legs.
+    fn turn_ground(&self, x: &[f64; 4], by: f64) -> [f64; 4] {
+        [x[0] + by, x[1], x[2], x[3]]
+    }
     /// Just after heel strike `phi = 2 theta` and `phi_dot = (1 - cos 2 theta) theta_dot`
     /// (Garcia 1998, eq. 5), unless given.
     fn complete_on_section(&self, x: &mut [f64; 4], given: &[bool; 4]) {

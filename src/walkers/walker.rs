@@ -75,6 +75,14 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     /// others: variables marked `given` are kept, the rest may be overwritten. Used to build
     /// start states on a 2-D slice (basins of attraction). The default changes nothing.
     fn complete_on_section(&self, _x: &mut [f64; N], _given: &[bool; N]) {}
+    /// The same physical state described against ground turned by `by` [rad] (the slope
+    /// made steeper downhill by `by`): what a per-step slope change does to the start of the
+    /// next step on rough terrain. Angles measured from the slope normal grow by `by`; angles
+    /// from the vertical and between links do not change. The default is for walkers whose
+    /// angles are all from the vertical or relative (the slope enters only their guards).
+    fn turn_ground(&self, x: &[f64; N], _by: f64) -> [f64; N] {
+        *x
+    }
     /// Names with units (`name [unit]`) of extra quantities along the motion, such as the
     /// ground reaction force and the validity margins; none unless the walker provides them.
     fn sample_columns(&self) -> Vec<String> {
