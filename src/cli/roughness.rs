@@ -87,7 +87,7 @@ fn parse_sds(text: &str) -> Result<Vec<f64>> {
         let lo: f64 = lo.trim().parse().map_err(|_| bad())?;
         let hi: f64 = hi.trim().parse().map_err(|_| bad())?;
         let n: usize = n.trim().parse().map_err(|_| bad())?;
-        if !(1..=200).contains(&n) || !(lo <= hi) {
+        if !(1..=200).contains(&n) || lo.partial_cmp(&hi).is_none_or(|o| o.is_gt()) {
             bail!("--sd '{text}': need LO <= HI and N in [1, 200]");
         }
         (0..n).map(|k| if n == 1 { lo } else { lo + (hi - lo) * k as f64 / (n - 1) as f64 }).collect()
