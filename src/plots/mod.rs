@@ -7,6 +7,7 @@ mod animation;
 mod contour;
 mod eigen;
 mod gait_report;
+mod terrain;
 mod timeline;
 mod trajectory;
 
@@ -15,5 +16,6 @@ pub use animation::walker_animation;
 pub use contour::{CONTOUR_BANDS, contour_map};
 pub use eigen::eigenvalue_figure;
 pub use gait_report::{SideBand, cycle_panel, side_colour};
+pub use terrain::{metastable_map, mfpt_figure, survival_figure};
 pub use timeline::{Timeline, timeline};
 pub use trajectory::{angles_figure, grf_figure, hip_path_figure, phase_figure};
