@@ -5,9 +5,9 @@ use thiserror::Error;
 
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum AmblerError {
-    #[error("unknown model '{name}'; the built-in models are: {known}")]
+    #[error("unknown model '{name}'{}; the built-in models are: {known}", did_you_mean(.name, .known))]
     UnknownModel { name: String, known: String },
-    #[error("model '{model}' has no parameter '{name}'; its parameters are: {valid}")]
+    #[error("model '{model}' has no parameter '{name}'{}; its parameters are: {valid}", did_you_mean(.name, .valid))]
     UnknownParameter { model: String, name: String, valid: String },
     #[error("'{text}' is not NAME=VALUE")]
     BadAssignment { text: String },
@@ -50,4 +50,45 @@ pub type Result<T> = std::result::Result<T, AmblerError>;
 /// An error in a walker file, with where it is.
 pub fn walker_file_error(file: &str, line: usize, field: &str, message: impl Into<String>) -> AmblerError {
     AmblerError::WalkerFile { file: file.into(), line, field: field.into(), message: message.into() }
+}
+
+/// `"; did you mean 'x'?"` for the entry of the comma-separated `known` closest to `name`
+/// (Levenshtein distance at most a third of its length, and at least 1), or `""`.
+pub fn did_you_mean(name: &str, known: &str) -> String {
+    let best = known
+        .split(", ")
+        .map(|k| (edit_distance(name, k), k))
+        .filter(|(d, k)| *d > 0 && *d <= (k.chars().count() / 3).max(1))
+        .min_by_key(|(d, _)| *d);
+    best.map(|(_, k)| format!(" (did you mean '{k}'?)")).unwrap_or_default()
+}
+
+/// Levenshtein distance between `a` and `b`, in characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for j in 0..b.len() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != b[j])).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod suggestion_tests {
+    use super::*;
+
+    #[test]
+    fn misspelled_names_get_a_suggestion() {
+        // issue 11, item 16
+        assert_eq!(did_you_mean("simplst", "rimless, simplest, compass"), " (did you mean 'simplest'?)");
+        assert_eq!(did_you_mean("slop", "m, mh, slope"), " (did you mean 'slope'?)");
+        assert_eq!(did_you_mean("mass", "m, mh, a, b, l, g, slope"), "");
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+    }
 }

@@ -1,4 +1,4 @@
-//! Issue 6: `ambler contour`, McGeer 1990 Fig. 14 from the command line, and the push-off
+//! Issue 6: `ambler contour`, McGeer 1991 Fig. 14 from the command line, and the push-off
 //! validity margins reported by `ambler cycle`.
 
 use std::process::{Command, Output};
@@ -153,7 +153,7 @@ fn cycle_reports_the_heel_strike_margins() {
 
 #[test]
 fn contour_over_impulse_energy_labels_its_axes() {
-    // McGeer 1990 Fig. 14's axes: impulse energy (pushoff_work, in M g l) and direction
+    // McGeer 1991 Fig. 14's axes: impulse energy (pushoff_work, in M g l) and direction
     let dir = std::env::temp_dir().join(format!("ambler-contour-work-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (csv, svg) = (dir.join("cells.csv"), dir.join("map.svg"));

@@ -1,4 +1,4 @@
-//! Issue 6, part 3: torso-lean braking (McGeer 1990, seed 003 Sec. 4, eqs. 16-19) on the
+//! Issue 6, part 3: torso-lean braking (McGeer 1991, Sec. 4, eqs. 16-19) on the
 //! compass gait with a held torso.
 
 use ambler::control::step_energy;

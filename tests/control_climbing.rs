@@ -1,4 +1,4 @@
-//! Issue 6, part 3: climbing by toe-off impulse. McGeer 1990 (seed 003, Sec. 4), the
+//! Issue 6, part 3: climbing by toe-off impulse. McGeer 1991 (Sec. 4), the
 //! "projector argument": a film of the passive walker going down slope gamma, run backwards
 //! and mirrored, shows a walker pumping itself up slope gamma by a toe-off impulse at each
 //! step, the mirror image of the heel-strike impulse, with nothing lost at heel strike. For the

@@ -1,4 +1,4 @@
-//! Issue 6, part 4: footfall ("stepping stone") control, McGeer 1990 (seed 003, Sec. 5,
+//! Issue 6, part 4: footfall ("stepping stone") control, McGeer 1991 (Sec. 5,
 //! eqs. 23-24): a hip torque held through each step chosen from the linearised stride
 //! function to put the next foot on a given foothold.
 

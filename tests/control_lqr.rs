@@ -1,4 +1,4 @@
-//! Issue 6, part 4: step-to-step LQR on the linearised stride function (McGeer 1990, seed 003
+//! Issue 6, part 4: step-to-step LQR on the linearised stride function (McGeer 1991,
 //! Sec. 5, eqs. 20-22: the stride function linearised in state and control, then any linear
 //! design), closing gaits that are unstable open loop.
 

@@ -1,5 +1,5 @@
-//! Issue 6: the direction of the toe-off impulse as a free parameter (McGeer 1990, "Passive
-//! dynamic walking", Sec. 4 and Fig. 14: an impulse "by magnitude and direction"), its
+//! Issue 6: the direction of the toe-off impulse as a free parameter (McGeer 1991, "Passive
+//! dynamic biped catalogue", Sec. 4 and Fig. 14: an impulse "by magnitude and direction"), its
 //! validity, and the contour map over impulse and direction.
 
 use ambler::control::{pushoff_for_level_gait_at_angle, pushoff_work_at_angle, step_energy};
@@ -37,7 +37,7 @@ fn angle_zero_is_kuos_pushoff_exactly() {
 
 #[test]
 fn angled_pushoff_balances_the_collision_at_level_gaits() {
-    // McGeer 1990 Sec. 4: on the level the toe-off impulse supplies what heel strike takes,
+    // McGeer 1991 Sec. 4: on the level the toe-off impulse supplies what heel strike takes,
     // for a range of impulse directions. Derived in src/walkers/simplest.rs: the push-off does
     // work v P sin(beta) + P^2/2, and a level gait has P = 2 v sin^2(a) / sin(2a + beta).
     for (p, beta) in [(0.02, 0.1), (0.03, 0.25), (0.02, -0.05)] {
@@ -100,7 +100,7 @@ fn impact_margins_mark_a_heel_strike_that_would_pull() {
 
 #[test]
 fn level_gaits_need_the_impulse_forward_of_the_vertical() {
-    // McGeer 1990 Sec. 4, Fig. 14: in some areas a gait is "formally inadmissible because the
+    // McGeer 1991 Sec. 4, Fig. 14: in some areas a gait is "formally inadmissible because the
     // impulse would throw the model off the ground (mathematically the heel strike impulse
     // then becomes a non-physical downward pull)". With P = 2 v sin^2(a) / sin(2a + beta) the
     // heel-strike margin v sin(2a) - P cos(2a + beta) changes sign at beta = -a, where the
@@ -136,7 +136,7 @@ fn level_gaits_need_the_impulse_forward_of_the_vertical() {
 
 #[test]
 fn contour_follows_both_gaits_over_impulse_and_direction() {
-    // McGeer 1990 Fig. 14: "for any point in this space a pair of gaits can be calculated".
+    // McGeer 1991 Fig. 14: "for any point in this space a pair of gaits can be calculated".
     let w = level(0.01, 0.0);
     let x = GridAxis { param: "pushoff".into(), lo: 0.01, hi: 0.04, cells: 4 };
     let y = GridAxis { param: "pushoff_angle".into(), lo: 0.0, hi: 0.3, cells: 4 };

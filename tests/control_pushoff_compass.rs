@@ -76,7 +76,7 @@ fn angle_zero_is_the_pushoff_along_the_leg_bit_for_bit() {
 #[test]
 #[allow(clippy::needless_range_loop)]
 fn angled_pushoff_balances_the_collisions_with_exact_jacobians() {
-    // McGeer 1990 Sec. 4: an impulse "by magnitude and direction" powers level walking; the
+    // McGeer 1991 Sec. 4: an impulse "by magnitude and direction" powers level walking; the
     // work (src/walkers/compass_pushoff.rs) is Pi^T v- + Pi^T M_f^-1 Pi / 2
     for (p, beta) in [(2.0, 0.2), (1.0, -0.05), (3.0, 0.4)] {
         let w = angled(p, beta);
@@ -107,7 +107,7 @@ fn angled_pushoff_balances_the_collisions_with_exact_jacobians() {
 
 #[test]
 fn a_symmetric_gaits_heel_strike_mirrors_its_pushoff() {
-    // McGeer 1990 Sec. 4 (seed 003), the projector argument: run backwards, a level gait's heel
+    // McGeer 1991 Sec. 4 (seed 003), the projector argument: run backwards, a level gait's heel
     // strike is a toe-off impulse and its toe-off a heel strike, so for a gait that is its own
     // time reverse (the stance and swing rates the same just after heel strike as just before)
     // the two normal impulses are equal. "For any specified impulse, cyclic gaits come in pairs
@@ -142,7 +142,7 @@ fn a_symmetric_gaits_heel_strike_mirrors_its_pushoff() {
 
 #[test]
 fn an_impulse_behind_the_vertical_makes_the_heel_strike_pull() {
-    // McGeer 1990 Sec. 4: gaits are "formally inadmissible because the impulse would throw the
+    // McGeer 1991 Sec. 4: gaits are "formally inadmissible because the impulse would throw the
     // model off the ground". For the simplest walker a level gait is admissible exactly when the
     // impulse points forward of the vertical, theta_1 + beta > 0 (tests/control_pushoff_angle.rs);
     // the compass gait's gaits at P = 2 N s follow the same rule on both sides of it (measured:

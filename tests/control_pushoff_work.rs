@@ -1,5 +1,5 @@
-//! Issue (powered walking), item 1: the push-off given by the work it does (McGeer 1990,
-//! "Passive dynamic walking", Sec. 4 and Fig. 14, whose axes are the impulse's energy and
+//! Issue (powered walking), item 1: the push-off given by the work it does (McGeer 1991,
+//! "Passive dynamic biped catalogue", Sec. 4 and Fig. 14, whose axes are the impulse's energy and
 //! direction), `pushoff_work` of the simplest walker and of the compass gait. The impulse is
 //! solved at each heel strike from the pre-impact state (derived in src/walkers/simplest.rs and
 //! src/walkers/compass_pushoff.rs), so it depends on the state and the exact stride Jacobian
@@ -89,7 +89,7 @@ fn pushoff_and_pushoff_work_are_exclusive() {
 
 #[test]
 fn at_a_fixed_point_the_work_is_the_collision_loss_less_gravity() {
-    // McGeer 1990 Sec. 4: on the level the push-off supplies what heel strike takes; on a
+    // McGeer 1991 Sec. 4: on the level the push-off supplies what heel strike takes; on a
     // slope gravity supplies the rest (E + W d sin(gamma) = collision loss)
     for (slope, e, beta) in [(0.0, 2e-4, 0.0), (0.0, 2e-4, 0.25), (0.0, 1e-3, -0.05), (0.004, 1e-4, 0.1)] {
         let w = simplest(slope, e, beta);
@@ -194,7 +194,7 @@ fn compass_pushoff_work_balances_collisions_and_matches_its_impulse() {
 
 #[test]
 fn contour_over_mcgeers_axes_energy_and_direction() {
-    // McGeer 1990 Fig. 14: both gaits over impulse energy and direction; every cell's gaits do
+    // McGeer 1991 Fig. 14: both gaits over impulse energy and direction; every cell's gaits do
     // exactly the cell's work, and more energy walks faster
     let w = simplest(0.0, 1e-4, 0.0);
     let x = GridAxis { param: "pushoff_work".into(), lo: 1e-4, hi: 1e-3, cells: 3 };

@@ -1,4 +1,4 @@
-//! Issue 6, part 2: hip torque held through a step (McGeer 1990, seed 003 Sec. 5) and the
+//! Issue 6, part 2: hip torque held through a step (McGeer 1991, Sec. 5) and the
 //! controlled-symmetry law (Spong & Bullo 2005, "Controlled symmetries and passive walking",
 //! IEEE Trans. Automat. Contr. 50(7):1025-1031) on the compass gait.
 
@@ -69,7 +69,7 @@ fn constant_hip_torque_work_is_the_energy_gained_in_swing() {
 
 #[test]
 fn hip_torque_powers_a_gait_whose_work_balances_the_collisions() {
-    // McGeer 1990 (seed 003, Sec. 5): a hip torque held through the step powers walking on
+    // McGeer 1991 (Sec. 5): a hip torque held through the step powers walking on
     // level ground; it swings the leg forward and does positive work, and at the fixed point
     // that work plus gravity's equals the collision loss exactly (issue 6, energetics).
     for slope in [0.0, 1f64.to_radians()] {

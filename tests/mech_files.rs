@@ -18,7 +18,7 @@ fn gaits(name: &str) -> Vec<(String, bool)> {
 
 #[test]
 fn presets_find_their_gaits() {
-    // McGeer 1990 / seed 003 Table 1: two gaits, the long-period one stable and the
+    // McGeer 1991 Table 1: two gaits, the long-period one stable and the
     // short-period one unstable in its totter mode
     assert_eq!(gaits("mcgeer-arc"), [("short-period".to_string(), false), ("long-period".to_string(), true)]);
     assert_eq!(gaits("roundfoot").len(), 2);

@@ -46,7 +46,7 @@ pub enum Command {
     Sweep(super::sweep::SweepArgs),
     /// Brute-force bifurcation diagram: walk each parameter value from the last attractor.
     Bifurcation(super::bifurcation::DiagramArgs),
-    /// Gaits over a grid of two parameters (McGeer 1990 Fig. 14): speed, period and start
+    /// Gaits over a grid of two parameters (McGeer 1991 Fig. 14): speed, period and start
     /// angle of each gait, and where the impulse is not physical.
     Contour(super::contour::ContourArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
@@ -159,7 +159,8 @@ pub struct ReportArgs {
 /// Which walker, its parameters, and how to integrate it.
 #[derive(Args, Debug, Clone)]
 pub struct WalkerArgs {
-    /// Model name (see `ambler models`).
+    /// Model name (see `ambler models`), or the path of a walker file; `ambler show MODEL`
+    /// lists its parameters and its state variables with their units and signs.
     pub model: String,
     /// Set a parameter, `NAME=VALUE` (angles accept `deg`: `slope=3deg`). Repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -167,10 +168,12 @@ pub struct WalkerArgs {
     /// Integration method: euler, rk4, dopri5 or dop853.
     #[arg(long, default_value = "dop853")]
     pub integrator: String,
-    /// Fixed step for euler and rk4, in the walker's time unit.
+    /// Fixed step for euler and rk4, in the walker's time unit, in (0, 1] [default: 0.001].
     #[arg(long)]
     pub dt: Option<f64>,
-    /// Relative and absolute tolerance for dopri5 and dop853.
+    /// Relative and absolute tolerance for dopri5 and dop853, in [1e-14, 1e-2]
+    /// [default: 1e-10; the absolute tolerance is scaled down for a walker whose state is
+    /// smaller than 1e-3 at its gaits].
     #[arg(long)]
     pub tol: Option<f64>,
 }

@@ -8,7 +8,7 @@ use super::progress::Progress;
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{Axis, BasinSpec, Cell, CellOutcome, basin, find_gaits, gait_attractors};
 use ambler::plots::basin_map;
-use ambler::walkers::{Walker, build};
+use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Context, Result, bail};
 use clap::Args;
@@ -100,7 +100,7 @@ pub fn run(a: &BasinArgs) -> Result<()> {
     {
         bail!("--threads {t} is outside its valid range [1, 1024]");
     }
-    let walker = build(&a.walker.model, &a.walker.set)?;
+    let walker = super::build_walker(&a.walker.model, &a.walker.set)?;
     let integrator = integrator_options(&a.walker)?;
     with_walker!(&walker, w => prepare(w, a, (nx, ny), integrator))
 }

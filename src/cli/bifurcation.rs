@@ -8,7 +8,7 @@ use super::{WalkerArgs, integrator_options};
 use ambler::gait::{DiagramColumn, DiagramOptions, bifurcation_diagram, find_gaits};
 use ambler::plots::diagram_figure;
 use ambler::viz::Figure;
-use ambler::walkers::{Walker, build};
+use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Result, bail};
 use clap::Args;
@@ -63,7 +63,7 @@ pub fn run(a: &DiagramArgs) -> Result<()> {
     if a.transient > 1_000_000 {
         bail!("--transient {} is outside its valid range [0, 1000000]", a.transient);
     }
-    let walker = build(&a.walker.model, &a.walker.set)?;
+    let walker = super::build_walker(&a.walker.model, &a.walker.set)?;
     let integrator = integrator_options(&a.walker)?;
     with_walker!(&walker, w => {
         let (from, to) = parse_range(w, &a.range)?;
@@ -102,10 +102,13 @@ pub fn run(a: &DiagramArgs) -> Result<()> {
                 } else {
                     format!("{} [{unit}]", a.range.param)
                 };
-                let names = w.state_names();
+                let (names, units) = (w.state_names(), w.state_units());
                 let figs: Vec<(String, Figure)> = (0..names.len())
-                    .filter(|&i| w.state_units()[i] == "rad")
-                    .map(|i| (format!("diagram-{}", names[i]), diagram_figure(w.name(), &label, names[i], i, &cols)))
+                    .filter(|&i| units[i] == "rad")
+                    .map(|i| {
+                        let state = format!("{} [{}]", names[i], units[i]);
+                        (format!("diagram-{}", names[i]), diagram_figure(w.name(), &label, &state, i, &cols))
+                    })
                     .collect();
                 write_figures(target, &figs)?
             }
@@ -197,10 +200,11 @@ fn to_csv<const N: usize, W: Walker<N>>(w: &W, o: &DiagramOptions, cols: &[Diagr
 fn summary<const N: usize, W: Walker<N>>(w: &W, o: &DiagramOptions, start: &str, cols: &[DiagramColumn<N>]) {
     let name0 = w.state_names()[0];
     println!(
-        "{}: brute-force bifurcation diagram in {} ({} values, from the {start} gait; {} steps dropped, {} kept per value)",
+        "{}: brute-force bifurcation diagram in {} ({} values, from {}; {} steps dropped, {} kept per value)",
         w.name(),
         o.param,
         cols.len(),
+        ambler::gait::the_gait(start),
         o.transient,
         o.keep
     );

@@ -1,5 +1,5 @@
 //! `ambler contour MODEL --x NAME:LO:HI --y NAME:LO:HI --grid NxM`: every gait over a grid of
-//! two parameters (McGeer 1990 Fig. 14), with the walking speed, step period and start-of-step
+//! two parameters (McGeer 1991 Fig. 14), with the walking speed, step period and start-of-step
 //! angle of each gait family, and the cells where the impulse is not physical.
 
 use super::grid::parse_grid;
@@ -9,7 +9,7 @@ use super::{WalkerArgs, integrator_options};
 use ambler::gait::{ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour};
 use ambler::plots::contour_map;
 use ambler::viz::CellMap;
-use ambler::walkers::{Walker, build};
+use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Result, bail};
 use clap::Args;
@@ -65,7 +65,7 @@ fn parse_axis<const N: usize, W: Walker<N>>(w: &W, flag: &str, text: &str, cells
 
 pub fn run(a: &ContourArgs) -> Result<()> {
     let (nx, ny) = parse_grid(&a.grid, MAX_GRID_CELLS, "11x11")?;
-    let walker = build(&a.walker.model, &a.walker.set)?;
+    let walker = super::build_walker(&a.walker.model, &a.walker.set)?;
     let options = integrator_options(&a.walker)?;
     with_walker!(&walker, w => {
         let x = parse_axis(w, "x", &a.x, nx)?;
@@ -259,7 +259,11 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
         let bad = gaits.iter().filter(|g| g.admissible == Some(false)).count();
         let stable = gaits.iter().filter(|g| g.gait.stable).count();
         println!();
-        let title = if family == "gait" { "the gait".to_string() } else { format!("{family} gait") };
+        let title = if family == ambler::gait::ONLY_GAIT {
+            ambler::gait::the_gait(family)
+        } else {
+            ambler::gait::gait_label(family)
+        };
         println!(
             "{title}: found in {} of {total} cells, {stable} stable, impulse not physical in {bad}",
             gaits.len()

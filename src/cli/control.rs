@@ -9,7 +9,7 @@ use ambler::control::{
 };
 use ambler::gait::{Gait, Mode, find_gaits};
 use ambler::num::Options;
-use ambler::walkers::{Walker, build};
+use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Context, Result, bail};
 use serde_json::json;
@@ -48,7 +48,7 @@ pub fn run(args: &WalkerArgs, c: &ControlArgs) -> Result<()> {
     {
         bail!("--steps {n} is outside its valid range [1, 100000]");
     }
-    let walker = build(&args.model, &args.set)?;
+    let walker = super::build_walker(&args.model, &args.set)?;
     let options = integrator_options(args)?;
     with_walker!(&walker, w => control(w, options, c))
 }
@@ -114,9 +114,9 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     let mut report = String::new();
     let _ = writeln!(
         report,
-        "{} {} gait ({}), input {} = {} {}",
+        "{} {} ({}), input {} = {} {}",
         w.name(),
-        gait.name,
+        ambler::gait::gait_label(&gait.name),
         if gait.stable { "stable" } else { "unstable" },
         c.input,
         num(lin.u_star),
@@ -167,7 +167,7 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
         let law = footfall_law(&lin)?;
         let _ = writeln!(
             report,
-            "footfall (McGeer 1990 eqs. 23-24): u = u* + (L_target - L* - C (x - x*)) / D, C/D = [{}]{}",
+            "footfall (McGeer 1991 eqs. 23-24): u = u* + (L_target - L* - C (x - x*)) / D, C/D = [{}]{}",
             law.gain.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", "),
             if c.exact { ", then Newton on each stride" } else { "" }
         );

@@ -4,19 +4,19 @@ use super::output::num;
 use super::plot::write_figures;
 use super::{WalkerArgs, integrator_options};
 use ambler::control::step_energy;
-use ambler::gait::{Gait, find_gaits, spectral_radius};
+use ambler::gait::{Gait, find_gaits, gait_label, spectral_radius, the_gait};
 use ambler::hybrid::{simulate, switch_names};
 use ambler::num::Options;
 use ambler::plots::{angles_figure, eigenvalue_figure, phase_figure, timeline};
 use ambler::viz::Figure;
-use ambler::walkers::{Walker, build};
+use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
 use std::path::Path;
 
 pub fn run(args: &WalkerArgs, as_json: bool, plot: Option<&Path>) -> Result<()> {
-    let walker = build(&args.model, &args.set)?;
+    let walker = super::build_walker(&args.model, &args.set)?;
     let options = integrator_options(args)?;
     with_walker!(&walker, w => report(w, options, as_json, plot))
 }
@@ -36,9 +36,9 @@ pub fn gait_figures<const N: usize, W: Walker<N>>(
         let traj = simulate(w, options, &g.fixed_point.state, PLOT_STEPS, w.step_time_limit(), Some(dt));
         let tl = timeline(w, &traj);
         let mut angles = angles_figure(w, &tl);
-        angles.title = format!("{}: {} gait, angles over {PLOT_STEPS} steps", w.name(), g.name);
+        angles.title = format!("{}: {}, angles over {PLOT_STEPS} steps", w.name(), gait_label(&g.name));
         let mut phase = phase_figure(w, &tl);
-        phase.title = format!("{}: {} gait, phase portrait", w.name(), g.name);
+        phase.title = format!("{}: {}, phase portrait", w.name(), gait_label(&g.name));
         figs.push((format!("{}-angles", g.name), angles));
         figs.push((format!("{}-phase", g.name), phase));
     }
@@ -134,7 +134,7 @@ fn report<const N: usize, W: Walker<N>>(
     let units = w.state_units();
     for g in &search.gaits {
         println!();
-        let title = if g.name == "gait" { "the gait".to_string() } else { format!("{} gait", g.name) };
+        let title = if g.name == ambler::gait::ONLY_GAIT { the_gait(&g.name) } else { gait_label(&g.name) };
         println!("{title}: {}", if g.stable { "stable" } else { "unstable" });
         println!("  start of step (just after heel strike):");
         for i in 0..N {
@@ -199,7 +199,7 @@ fn impact_lines<const N: usize, W: Walker<N>>(w: &W, pre: &[f64; N]) {
     }
     if w.impact_admissible(pre) == Some(false) {
         println!(
-            "  warning: this gait's impulses are not physical (McGeer 1990 Sec. 4): the heel strike would have to pull the leading leg, or the push-off pull the trailing foot down"
+            "  warning: this gait's impulses are not physical (McGeer 1991 Sec. 4): the heel strike would have to pull the leading leg, or the push-off pull the trailing foot down"
         );
     }
 }

@@ -45,6 +45,18 @@ pub fn run(cli: Cli) -> Result<()> {
 }
 
 /// Integrator options from the command line, checked.
+/// The walker `model` with the assignments `set`; says on stderr which parameters it derived
+/// from the ones set (the compass gait keeps `l = a + b`).
+pub fn build_walker(model: &str, set: &[String]) -> Result<ambler::walkers::AnyWalker> {
+    let walker = ambler::walkers::build(model, set)?;
+    ambler::with_walker!(&walker, w => {
+        for note in &ambler::walkers::Walker::params(w).derived {
+            eprintln!("note: {note}");
+        }
+    });
+    Ok(walker)
+}
+
 pub fn integrator_options(w: &WalkerArgs) -> Result<Options> {
     let Some(method) = Method::parse(&w.integrator) else {
         bail!("unknown integrator '{}'; choose one of: euler, rk4, dopri5, dop853", w.integrator);

@@ -3,15 +3,15 @@
 use super::ReportArgs;
 use super::cycle::gait_figures;
 use super::output::num;
-use ambler::gait::{ContinuationOptions, Scale, continue_gaits};
-use ambler::gait::{Gait, find_gaits, spectral_radius};
-use ambler::hybrid::simulate;
+use ambler::gait::{Continuation, ContinuationOptions, Scale, continue_gaits};
+use ambler::gait::{Gait, find_gaits, gait_label, spectral_radius};
+use ambler::hybrid::{simulate, switch_names};
 use ambler::num::Options;
 use ambler::plots::{
     continuation_figure, grf_figure, hip_path_figure, multiplier_figure, timeline, walker_animation,
 };
 use ambler::viz::{Report, Section, html_escape, table_html};
-use ambler::walkers::{ParamKind, Walker, build, model_info};
+use ambler::walkers::{ParamKind, Walker, model_info};
 use ambler::with_walker;
 use anyhow::{Context, Result, bail};
 
@@ -19,7 +19,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
     if a.steps == 0 || a.steps > 200 {
         bail!("--steps {} is outside its valid range [1, 200]", a.steps);
     }
-    let walker = build(&a.model, &a.set)?;
+    let walker = super::build_walker(&a.model, &a.set)?;
     with_walker!(&walker, w => write(w, a))
 }
 
@@ -57,7 +57,7 @@ fn write<const N: usize, W: Walker<N>>(w: &W, a: &ReportArgs) -> Result<()> {
         let grf = grf_figure(w, &tl);
         report = report.section(
             Section::new(
-                format!("The {} gait walking", gait.name),
+                format!("{} walking", ambler::gait::the_gait_capitalised(&gait.name)),
                 format!(
                     "<p>{} steps from the fixed point, one {} of walking per second of playback. Outcome: {}.</p>",
                     a.steps,
@@ -111,31 +111,41 @@ fn walker_section<const N: usize, W: Walker<N>>(w: &W, title: &str, source: &str
 
 fn gaits_section<const N: usize, W: Walker<N>>(w: &W, gaits: &[Gait<N>]) -> Section {
     let u = w.units();
+    // a kneed walker also loses energy at its knee strike: the losses' sum, per weight and
+    // distance, is the cost of transport in the same row
+    let knees = gaits.iter().any(|g| g.switch_loss != 0.0);
     let summary: Vec<Vec<String>> = gaits
         .iter()
         .map(|g| {
-            vec![
-                g.name.clone(),
+            let mut row = vec![
+                gait_label(&g.name),
                 if g.stable { "stable".into() } else { "unstable".into() },
                 num(g.period),
                 num(g.step_length),
                 num(g.speed),
                 num(g.collision_loss),
-                num(g.cost_of_transport),
-                num(spectral_radius(&g.modes)),
-            ]
+            ];
+            if knees {
+                row.push(num(g.switch_loss));
+            }
+            row.push(num(g.cost_of_transport));
+            row.push(num(spectral_radius(&g.modes)));
+            row
         })
         .collect();
-    let headers = [
+    let mut headers = vec![
         "gait".to_string(),
         "stability".into(),
         format!("period [{}]", u.time),
         format!("step length [{}]", u.length),
         format!("speed [{}/{}]", u.length, u.time),
-        format!("collision loss [{}]", u.energy),
-        "cost of transport".into(),
-        "max |multiplier|".into(),
+        format!("heel-strike loss [{}]", u.energy),
     ];
+    if knees {
+        headers.push(format!("impact loss in the step ({}) [{}]", switch_names(w).join(", "), u.energy));
+    }
+    headers.push("cost of transport (all losses / weight / distance)".into());
+    headers.push("max |multiplier|".into());
     let header_refs: Vec<&str> = headers.iter().map(String::as_str).collect();
     let mut html = format!(
         "<p>Period-one gaits found by Newton's method on the stride function from the walker's own guesses.</p>{}",
@@ -147,7 +157,10 @@ fn gaits_section<const N: usize, W: Walker<N>>(w: &W, gaits: &[Gait<N>]) -> Sect
         let state: Vec<Vec<String>> = (0..N)
             .map(|i| vec![names[i].to_string(), num(g.fixed_point.state[i]), units[i].to_string()])
             .collect();
-        html.push_str(&format!("<h3>{} gait: state just after heel strike</h3>", html_escape(&g.name)));
+        html.push_str(&format!(
+            "<h3>{}: state just after heel strike</h3>",
+            html_escape(&capitalise(&gait_label(&g.name)))
+        ));
         html.push_str(&table_html(&["variable", "value", "unit"], &state));
         let mut hdr = vec!["multiplier".to_string(), "|multiplier|".to_string()];
         hdr.extend(names.iter().map(|n| format!("mode shape: {n}")));
@@ -161,7 +174,10 @@ fn gaits_section<const N: usize, W: Walker<N>>(w: &W, gaits: &[Gait<N>]) -> Sect
                 row
             })
             .collect();
-        html.push_str(&format!("<h3>{} gait: multipliers and mode shapes</h3>", html_escape(&g.name)));
+        html.push_str(&format!(
+            "<h3>{}: multipliers and mode shapes</h3>",
+            html_escape(&capitalise(&gait_label(&g.name)))
+        ));
         html.push_str(&table_html(&hdr_refs, &modes));
     }
     Section::new("Gaits", html)
@@ -175,16 +191,28 @@ fn complex(c: ambler::gait::Complex<f64>) -> String {
     }
 }
 
-/// Each gait followed in the slope from a quarter of the walker's slope to twice it, with its
-/// bifurcations (pseudo-arclength continuation, `ambler sweep`).
+/// Each gait followed in the slope from the walker's own slope, where its gaits exist, down
+/// towards a quarter of it and up towards twice it, with its bifurcations (pseudo-arclength
+/// continuation, `ambler sweep`). A range that starts where no gait exists would draw empty
+/// axes.
 fn slope_sweep_section<const N: usize, W: Walker<N>>(w: &W, options: Options) -> Option<Section> {
     let slope = w.slope();
     if slope <= 0.0 || !w.params().specs.iter().any(|s| s.name == "slope") {
         return None;
     }
     let (from, to) = (0.25 * slope, (2.1 * slope).min(1.5));
-    let opts = ContinuationOptions::new("slope", from, to, Scale::Linear, options);
-    let cont = continue_gaits(w, &opts).ok()?;
+    let sweep =
+        |end: f64| continue_gaits(w, &ContinuationOptions::new("slope", slope, end, Scale::Linear, options));
+    let cont = joined(sweep(from).ok()?, sweep(to).ok()?);
+    if cont.branches.iter().all(|b| b.points.len() < 2) {
+        return Some(Section::new(
+            "Slope sweep",
+            format!(
+                "<p>No gait could be followed in the slope from {slope:.5} rad (towards {from:.5} and {to:.5}), \
+                 so there is nothing to draw.</p>"
+            ),
+        ));
+    }
     let rows: Vec<Vec<String>> = cont
         .bifurcations
         .iter()
@@ -198,7 +226,8 @@ fn slope_sweep_section<const N: usize, W: Walker<N>>(w: &W, options: Options) ->
         })
         .collect();
     let names = w.state_names();
-    let fig = continuation_figure(w.name(), "slope [rad]", names[0], 0, false, &cont);
+    let state = format!("{} [{}]", names[0], w.state_units()[0]);
+    let fig = continuation_figure(w.name(), "slope [rad]", &state, 0, false, &cont);
     let mult = multiplier_figure(w.name(), "slope [rad]", false, &cont);
     let mut html = format!(
         "<p>Each gait followed in the slope from {from:.5} to {to:.5} rad by pseudo-arclength continuation \
@@ -219,4 +248,48 @@ fn slope_sweep_section<const N: usize, W: Walker<N>>(w: &W, options: Options) ->
             .image(fig.title.clone(), fig.to_svg())
             .image(mult.title.clone(), mult.to_svg()),
     )
+}
+
+/// `text` with its first letter in upper case, for a heading.
+fn capitalise(text: &str) -> String {
+    let mut c = text.chars();
+    c.next().map(|f| f.to_uppercase().chain(c).collect()).unwrap_or_default()
+}
+
+/// One continuation from two that start at the same value and go opposite ways: each
+/// period-one branch of `down` is reversed and joined to the same gait's branch of `up`; the
+/// other branches of `down` follow, their indices (and their parents') mapped.
+fn joined<const N: usize>(down: Continuation<N>, mut up: Continuation<N>) -> Continuation<N> {
+    let mut index = Vec::with_capacity(down.branches.len());
+    let mut appended = Vec::new();
+    for b in down.branches {
+        let twin = up
+            .branches
+            .iter()
+            .position(|u| u.period_multiple == 1 && b.period_multiple == 1 && u.gait == b.gait);
+        match twin {
+            Some(t) => {
+                let mut points: Vec<_> = b.points.into_iter().rev().collect();
+                points.pop(); // the start, which `up` has too
+                points.append(&mut up.branches[t].points);
+                up.branches[t].points = points;
+                index.push(t);
+            }
+            None => {
+                index.push(up.branches.len() + appended.len());
+                appended.push(b);
+            }
+        }
+    }
+    for mut b in appended {
+        b.parent = b.parent.map(|p| index[p]);
+        up.branches.push(b);
+    }
+    for mut bif in down.bifurcations {
+        bif.branch = index[bif.branch];
+        up.bifurcations.push(bif);
+    }
+    up.bifurcations.sort_by(|a, b| a.value.total_cmp(&b.value));
+    up.notes.extend(down.notes);
+    up
 }

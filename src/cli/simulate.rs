@@ -8,7 +8,7 @@ use ambler::gait::collision_loss;
 use ambler::hybrid::{StepRecord, Trajectory, simulate, switch_loss};
 use ambler::num::Options;
 use ambler::plots::{angles_figure, grf_figure, hip_path_figure, phase_figure, timeline};
-use ambler::walkers::{AnyWalker, Walker, build};
+use ambler::walkers::{AnyWalker, Walker};
 use ambler::with_walker;
 use anyhow::{Result, bail};
 use std::fmt::Write as _;
@@ -18,7 +18,7 @@ pub fn prepare(run: &RunArgs) -> Result<(AnyWalker, Options)> {
     if run.steps == 0 || run.steps > 10_000_000 {
         bail!("--steps {} is outside its valid range [1, 10000000]", run.steps);
     }
-    Ok((build(&run.walker.model, &run.walker.set)?, integrator_options(&run.walker)?))
+    Ok((super::build_walker(&run.walker.model, &run.walker.set)?, integrator_options(&run.walker)?))
 }
 
 /// Walk from the start the arguments give, recording samples every `sample_dt` if set.

@@ -76,5 +76,5 @@ pub fn start_state<const N: usize, W: Walker<N>>(
 
 /// "the long-period gait", or "the gait" for a walker's only, unnamed gait.
 pub fn gait_title(name: &str) -> String {
-    if name == "gait" { "the gait".into() } else { format!("the {name} gait") }
+    ambler::gait::the_gait(name)
 }

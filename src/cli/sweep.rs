@@ -9,7 +9,7 @@ use ambler::gait::{
 };
 use ambler::plots::{continuation_figure, multiplier_figure};
 use ambler::viz::Figure;
-use ambler::walkers::{ParamKind, Walker, build};
+use ambler::walkers::{ParamKind, Walker};
 use ambler::with_walker;
 use anyhow::{Result, bail};
 use clap::Args;
@@ -81,7 +81,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     if !a.max_period.is_power_of_two() || a.max_period > 64 {
         bail!("--max-period {} must be a power of two in [1, 64]", a.max_period);
     }
-    let walker = build(&a.walker.model, &a.walker.set)?;
+    let walker = super::build_walker(&a.walker.model, &a.walker.set)?;
     let integrator = integrator_options(&a.walker)?;
     with_walker!(&walker, w => {
         let (from, to) = parse_range(w, &a.range)?;
@@ -319,7 +319,10 @@ fn sweep_figures<const N: usize, W: Walker<N>>(
     let mut figs: Vec<(String, Figure)> = (0..N)
         .filter(|&i| units[i] == "rad")
         .map(|i| {
-            (format!("branches-{}", names[i]), continuation_figure(w.name(), &label, names[i], i, r.log, c))
+            (
+                format!("branches-{}", names[i]),
+                continuation_figure(w.name(), &label, &format!("{} [{}]", names[i], units[i]), i, r.log, c),
+            )
         })
         .collect();
     figs.push(("multipliers".into(), multiplier_figure(w.name(), &label, r.log, c)));

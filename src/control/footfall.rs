@@ -1,4 +1,4 @@
-//! Footfall ("stepping stone") control (McGeer 1990, seed 003 eqs. 23-24): choose the input of
+//! Footfall ("stepping stone") control (McGeer 1991, eqs. 23-24): choose the input of
 //! step `k` so that the linearised stride function puts the next foot where it is wanted,
 //!   u_k = u* + (L_target - L* - C (x_k - x*)) / D,
 //! the feedback gain `C / D` being McGeer's eq. 24 (his `nabla_1 S / nabla_T,1 S`, with the

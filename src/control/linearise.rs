@@ -1,5 +1,5 @@
 //! The stride function linearised about a gait with respect to the state and one control
-//! input held through a step (McGeer 1990, seed 003 eq. 20-21):
+//! input held through a step (McGeer 1991, eq. 20-21):
 //!   x_{k+1} - x* = A (x_k - x*) + B (u_k - u*),   L_k - L* = C (x_k - x*) + D (u_k - u*),
 //! where `L_k` is the length of step `k`. `A` is the exact Jacobian at the fixed point
 //! (variational equations with saltation); the input is any walker parameter, so `B`, `C` and

@@ -125,7 +125,7 @@ impl BranchEnd {
                 format!("stopped near {}: {reason}", show(*value))
             }
             BranchEnd::JoinedBranch { value, branch } => {
-                format!("turned at a fold and joined the {branch} gait at {}", show(*value))
+                format!("turned at a fold and joined {} at {}", super::the_gait(branch), show(*value))
             }
             BranchEnd::MaxPoints => "stopped at the largest number of points".to_string(),
             BranchEnd::TooUnstable { value, multiplier } => format!(
@@ -324,7 +324,8 @@ pub fn continue_gaits<W: Walker<N>, const N: usize>(
     for (gi, (name, x)) in starts.iter().enumerate() {
         if joined.contains(name) {
             out.notes.push(format!(
-                "the {name} gait is the far end of an earlier branch, which followed it already"
+                "{} is the far end of an earlier branch, which followed it already",
+                super::the_gait(name)
             ));
             continue;
         }
@@ -335,13 +336,15 @@ pub fn continue_gaits<W: Walker<N>, const N: usize>(
         let e = match pb.correct(&y, 1, &t0, &y, 0.0) {
             Ok((_, e)) => e,
             Err(err) => {
-                out.notes.push(format!("could not start the {name} gait: {err}"));
+                out.notes.push(format!("could not start {}: {err}", super::the_gait(name)));
                 continue;
             }
         };
         let Some(node) = pb.node(y, &e, &t0) else {
-            out.notes
-                .push(format!("the {name} gait starts at a singular point (a fold at the range's start)"));
+            out.notes.push(format!(
+                "{} starts at a singular point (a fold at the range's start)",
+                super::the_gait(name)
+            ));
             continue;
         };
         let others: Vec<(String, [f64; N])> =

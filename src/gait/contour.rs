@@ -1,4 +1,4 @@
-//! Gaits over a grid of two parameters (McGeer 1990, Sec. 4 and Fig. 14: walking speed, step
+//! Gaits over a grid of two parameters (McGeer 1991, Sec. 4 and Fig. 14: walking speed, step
 //! period and start-of-step angle over the toe-off impulse's energy and direction, for both
 //! gaits of each pair). The walker's own gait search runs in the cell nearest the centre (and
 //! then in any cell no gait has reached); each gait it finds is a family, followed from cell

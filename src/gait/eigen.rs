@@ -1,5 +1,5 @@
 //! Floquet multipliers: eigenvalues and eigenvectors of the stride function's Jacobian at a
-//! fixed point (McGeer 1990, Sec. 3). A gait is stable when every multiplier lies strictly
+//! fixed point (McGeer 1991, Sec. 1, eqs. 1-7). A gait is stable when every multiplier lies strictly
 //! inside the unit circle.
 
 use nalgebra::{Complex, DMatrix};

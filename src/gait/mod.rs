@@ -8,6 +8,7 @@ mod contour;
 mod corrector;
 mod eigen;
 mod gaits;
+mod names;
 mod newton;
 mod scaling;
 mod stride;
@@ -26,6 +27,7 @@ pub use contour::{ContourCell, ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS
 pub use eigen::{MARGINAL, Mode, is_stable, modes, spectral_radius};
 pub use gaits::{Gait, GaitSearch, collision_loss, find_gaits, gait_from_fixed_point};
 pub use nalgebra::Complex;
+pub use names::{ONLY_GAIT, gait_label, the_gait, the_gait_capitalised};
 pub use newton::{FixedPoint, NewtonOptions, fixed_point};
 pub use scaling::{PowerLaw, fit_power_law};
 pub use stride::{Stride, StrideFailure, StrideMap};

@@ -1,5 +1,5 @@
 //! Fixed points of the stride function by Newton's method on `P(x) - x = 0` with the exact
-//! Jacobian (McGeer 1990, Sec. 3; Garcia 1998, Sec. 3), damped by backtracking on the residual.
+//! Jacobian (McGeer 1991, Sec. 1, eqs. 1-7; Garcia 1998, Sec. 3), damped by backtracking on the residual.
 
 use super::stride::{Stride, StrideMap};
 use crate::error::{AmblerError, Result};

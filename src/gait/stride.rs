@@ -1,5 +1,5 @@
 //! The stride function: the Poincare map from just after one heel strike to just after the
-//! next (McGeer 1990, Sec. 3; Garcia 1998, Sec. 3), with its exact Jacobian.
+//! next (McGeer 1991, Sec. 1, eqs. 1-7; Garcia 1998, Sec. 3), with its exact Jacobian.
 
 use crate::hybrid::{Outcome, StepEnd, StepOptions, run_step, switch_loss};
 use crate::num::{Integrator, Options};
@@ -39,8 +39,30 @@ pub struct StrideMap<'a, W, const N: usize> {
     time_limit: f64,
 }
 
+/// The state magnitude an absolute tolerance is written for: a component smaller than this at
+/// the walker's gait guesses tightens the absolute tolerance in proportion.
+const STATE_SCALE: f64 = 1e-3;
+
+/// `options` with the absolute tolerance scaled to the walker's state: `atol * s / 0.001` when
+/// the smallest non-zero component `s` of its gait guesses is below 0.001. On a slope of 1e-6 the
+/// simplest walker's `phi_dot` is 2e-6 at heel strike, and an absolute tolerance of 1e-10 would
+/// leave its long gait's `theta*` wrong by 3e-6 relative.
+pub fn scaled_to_state<W: Walker<N>, const N: usize>(walker: &W, options: Options) -> Options {
+    let smallest = walker
+        .gait_seeds()
+        .iter()
+        .flat_map(|x| x.iter().map(|v| v.abs()))
+        .filter(|v| *v > 0.0 && v.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    let factor = (smallest / STATE_SCALE).clamp(1e-6, 1.0);
+    Options { atol: options.atol * factor, ..options }
+}
+
 impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
+    /// The stride map with `options`, its absolute tolerance scaled to the walker's state
+    /// ([`scaled_to_state`]).
     pub fn new(walker: &'a W, options: Options) -> Self {
+        let options = scaled_to_state(walker, options);
         StrideMap {
             walker,
             plain: Integrator::new(options, N),

@@ -1,5 +1,5 @@
 //! Toe-off push-off: an impulse `P` from the ground on the trailing foot just before heel
-//! strike (Kuo 2002, for the simplest walker; McGeer 1990, Sec. 4 and Fig. 14), then the
+//! strike (Kuo 2002, for the simplest walker; McGeer 1991, Sec. 4 and Fig. 14), then the
 //! heel-strike collision, with the trailing foot free to leave the ground.
 //!
 //! Direction: `e` points from the trailing foot's contact point `c = C - R n` to the hip `h`
@@ -23,7 +23,7 @@
 //! on the floating coordinates `q_f = (C_x, C_y, q)` (the stance arc's centre and the phase's
 //! coordinates, knees locked): `Pi^T v- = P d . v_h-`.
 //!
-//! Validity (McGeer 1990, Sec. 4): the ground must push on the trailing foot, `P d . n >= 0`.
+//! Validity (McGeer 1991, Sec. 4): the ground must push on the trailing foot, `P d . n >= 0`.
 
 use super::impact::{ImpactResult, heel_strike_pushed};
 use super::kinematics::{LinkFrames, frames, point_position, point_velocity, slope_axes};

@@ -35,7 +35,7 @@ fn stability_runs(points: &[(f64, f64, bool)]) -> Vec<(bool, Vec<(f64, f64)>)> {
 pub fn continuation_figure<const N: usize>(
     model: &str,
     param: &str,
-    state_name: &str,
+    state_label: &str,
     index: usize,
     log_x: bool,
     cont: &Continuation<N>,
@@ -43,7 +43,7 @@ pub fn continuation_figure<const N: usize>(
     let mut fig = Figure::new(
         format!("{model}: gaits against {param}"),
         param.to_string(),
-        format!("{state_name} just after heel strike"),
+        format!("{state_label}, just after heel strike"),
     )
     .size(1000, 600)
     .x_log(log_x);
@@ -65,9 +65,11 @@ pub fn continuation_figure<const N: usize>(
             fig = fig.with_series(Series::new(label, run).style(style).color(b));
         }
     }
+    // the marker on the curve, its label at the top of the plot on a line through it, so
+    // labels neither sit on the curves nor on each other
     for bif in &cont.bifurcations {
-        let label = format!("{} {:.5}", short(bif.kind), bif.value);
-        fig = fig.annotate(bif.value, bif.state[index], label, bif.branch);
+        fig = fig.annotate(bif.value, bif.state[index], "", bif.branch);
+        fig = fig.vline(bif.value, format!("{} {:.5}", short(bif.kind), bif.value));
     }
     fig
 }
@@ -79,20 +81,26 @@ pub fn multiplier_figure<const N: usize>(
     log_x: bool,
     cont: &Continuation<N>,
 ) -> Figure {
+    // a log axis: the multipliers span decades, and the region near |lambda| = 1 matters
     let mut fig = Figure::new(
         format!("{model}: largest multiplier against {param}"),
         param.to_string(),
-        "max |lambda|",
+        "max |lambda| of the branch's return map (log scale)",
     )
     .size(1000, 600)
-    .x_log(log_x);
+    .x_log(log_x)
+    .y_log(true);
     for (b, branch) in cont.branches.iter().enumerate() {
         let pts = branch
             .points
             .iter()
             .map(|p| (p.value, p.eigenvalues.iter().map(|z| z.norm()).fold(0.0, f64::max)))
             .collect();
-        fig = fig.with_series(Series::new(branch.gait.clone(), pts).color(b));
+        let name = match branch.period_multiple {
+            1 => format!("{} (P)", branch.gait),
+            k => format!("{} (P^{k})", branch.gait),
+        };
+        fig = fig.with_series(Series::new(name, pts).color(b));
     }
     let (lo, hi) = cont
         .branches
@@ -110,16 +118,21 @@ pub fn multiplier_figure<const N: usize>(
 pub fn diagram_figure<const N: usize>(
     model: &str,
     param: &str,
-    state_name: &str,
+    state_label: &str,
     index: usize,
     columns: &[DiagramColumn<N>],
 ) -> Figure {
-    let walking: Vec<(f64, f64)> =
-        columns.iter().flat_map(|c| c.kept.iter().map(move |x| (c.value, x[index]))).collect();
+    // the states of the values that walked: a failed value's last states before its fall
+    // would only stretch the axis
+    let walking: Vec<(f64, f64)> = columns
+        .iter()
+        .filter(|c| c.failure.is_none())
+        .flat_map(|c| c.kept.iter().map(move |x| (c.value, x[index])))
+        .collect();
     let mut fig = Figure::new(
         format!("{model}: bifurcation diagram in {param}"),
         param.to_string(),
-        format!("{state_name} just after heel strike"),
+        format!("{state_label}, just after heel strike"),
     )
     .markers("walking", walking, 0);
     if let Some(c) = columns.iter().find(|c| c.failure.is_some()) {
@@ -150,7 +163,8 @@ pub fn basin_map<const N: usize>(
         x.cells,
         y.cells,
     );
-    let mut categories: Vec<String> = attractors.iter().map(|a| format!("walks: {a} gait")).collect();
+    let mut categories: Vec<String> =
+        attractors.iter().map(|a| format!("walks: {}", crate::gait::gait_label(a))).collect();
     let index_of = |label: String, categories: &mut Vec<String>| {
         categories.iter().position(|c| *c == label).unwrap_or_else(|| {
             categories.push(label);
@@ -159,7 +173,9 @@ pub fn basin_map<const N: usize>(
     };
     for (k, cell) in cells.iter().enumerate() {
         let label = match &cell.outcome {
-            CellOutcome::Converged { attractor: Some(a), .. } => format!("walks: {} gait", attractors[*a]),
+            CellOutcome::Converged { attractor: Some(a), .. } => {
+                format!("walks: {}", crate::gait::gait_label(&attractors[*a]))
+            }
             CellOutcome::Converged { period, .. } => format!("walks: another period-{period} cycle"),
             CellOutcome::Fell { guard } => format!("falls: {guard}"),
             CellOutcome::Failed { reason } => {

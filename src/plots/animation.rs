@@ -19,6 +19,9 @@ pub fn walker_animation<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>, f
     for (t, step, foot, smp) in &tl.points {
         let (joints, links) = w.pose(&smp.state);
         let at = |i: usize| (foot[0] + joints[i].at[0], foot[1] + joints[i].at[1]);
+        // each leg keeps its colour: the first half of the links is the stance leg, and the
+        // legs swap roles at every heel strike
+        let swapped = step % 2 == 1;
         let mut shapes: Vec<Shape> = links
             .iter()
             .enumerate()
@@ -26,7 +29,7 @@ pub fn walker_animation<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>, f
                 a: at(*a),
                 b: at(*b),
                 width: 3.0,
-                color: if k < links.len() / 2 { 0 } else { 1 },
+                color: if (k < links.len() / 2) != swapped { 0 } else { 1 },
             })
             .collect();
         let r_foot = w.foot_radius();
@@ -64,4 +67,58 @@ pub fn walker_animation<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>, f
         anim.push(*t, *step, shapes);
     }
     anim
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::find_gaits;
+    use crate::hybrid::simulate;
+    use crate::num::Options;
+    use crate::plots::timeline;
+    use crate::walkers::{MODELS, Params, SimplestWalker};
+
+    /// The segments drawn in palette colour `color`.
+    fn legs(shapes: &[Shape], color: usize) -> Vec<((f64, f64), (f64, f64))> {
+        shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Line { a, b, color: c, .. } if *c == color => Some((*a, *b)),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn each_leg_keeps_its_colour_through_heel_strike() {
+        // issue 11, item 13: coloured by role, the colours swapped at every heel strike
+        let w = SimplestWalker::new(Params::defaults("simplest", MODELS[1].specs)).unwrap();
+        let options = Options::default();
+        let gait = find_gaits(&w, options).gaits.pop().unwrap();
+        let traj = simulate(&w, options, &gait.fixed_point.state, 3, w.step_time_limit(), Some(0.05));
+        let anim = walker_animation(&w, &timeline(&w, &traj), 25.0);
+        let mut strikes = 0;
+        for pair in anim.frames.windows(2) {
+            if pair[0].step == pair[1].step {
+                continue;
+            }
+            strikes += 1;
+            // the leg that lands keeps its place and its colour: its far end stays put
+            for color in [0, 1] {
+                let (before, after) = (legs(&pair[0].shapes, color), legs(&pair[1].shapes, color));
+                let d = |p: (f64, f64), q: (f64, f64)| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt();
+                let moved = before
+                    .iter()
+                    .zip(&after)
+                    .map(|((a0, b0), (a1, b1))| d(*a0, *a1).min(d(*a0, *b1)) + d(*b0, *b1).min(d(*b0, *a1)))
+                    .fold(0.0, f64::max);
+                assert!(
+                    moved < 0.1,
+                    "colour {color} jumps by {moved} at the heel strike into step {}",
+                    pair[1].step
+                );
+            }
+        }
+        assert!(strikes >= 2);
+    }
 }

@@ -1,6 +1,6 @@
 //! Banded maps of a [`ContourMap`]: one quantity of one gait family over the grid, in equal
 //! bands between its smallest and largest value, with a cross on every cell whose impulse is
-//! not physical (McGeer 1990 Fig. 14 draws those contours broken).
+//! not physical (McGeer 1991 Fig. 14 draws those contours broken).
 
 use crate::gait::{ContourGait, ContourMap};
 use crate::viz::CellMap;
@@ -22,7 +22,7 @@ pub fn contour_map<const N: usize>(
         |cells: usize, lo: f64, hi: f64| if cells > 1 { 0.5 * (hi - lo) / (cells - 1) as f64 } else { 0.5 };
     let (hx, hy) = (half(map.x.cells, map.x.lo, map.x.hi), half(map.y.cells, map.y.lo, map.y.hi));
     let mut out = CellMap::new(
-        format!("{model}: {} gait, {label} (x: impulse not physical)", map.families[f]),
+        format!("{model}: {}, {label} (x: impulse not physical)", crate::gait::gait_label(&map.families[f])),
         x_label,
         y_label,
         (map.x.lo.min(map.x.hi) - hx.abs(), map.x.lo.max(map.x.hi) + hx.abs()),
@@ -39,6 +39,7 @@ pub fn contour_map<const N: usize>(
     out.categories = (0..bands)
         .map(|b| format!("{:.4} to {:.4}", lo + width * b as f64, lo + width * (b + 1) as f64))
         .collect();
+    out.ordered = bands;
     out.categories.push("no gait found".into());
     // the map's x and y run from lo to hi; a reversed axis is drawn mirrored back
     let flip = |k: usize, cells: usize, rev: bool| if rev { cells - 1 - k } else { k };

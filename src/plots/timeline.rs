@@ -10,6 +10,8 @@ pub struct Timeline<const N: usize> {
     pub points: Vec<(f64, usize, [f64; 2], Sample<N>)>,
     /// Global times of the heel strikes.
     pub strikes: Vec<f64>,
+    /// Global times and names of the impacts inside the steps (a kneed walker's knee strike).
+    pub switches: Vec<(f64, &'static str)>,
     /// World positions of each step's stance foot (one more than the completed steps).
     pub feet: Vec<[f64; 2]>,
 }
@@ -20,7 +22,10 @@ pub fn timeline<const N: usize, W: Walker<N>>(w: &W, traj: &Trajectory<N>) -> Ti
     let (s, c) = w.slope().sin_cos();
     let mut feet = vec![[0.0, 0.0]];
     let mut starts = vec![0.0];
+    let mut switches = Vec::new();
     for r in &traj.steps {
+        let t0 = *starts.last().expect("non-empty");
+        switches.extend(r.events.iter().filter(|e| e.energy_lost > 0.0).map(|e| (t0 + e.time, e.name)));
         let d = w.step_length(&r.pre_impact);
         let last = *feet.last().expect("non-empty");
         feet.push([last[0] + d * c, last[1] - d * s]);
@@ -34,5 +39,5 @@ pub fn timeline<const N: usize, W: Walker<N>>(w: &W, traj: &Trajectory<N>) -> Ti
             (starts[k] + smp.time, *step, feet[k], smp.clone())
         })
         .collect();
-    Timeline { points, strikes: starts[1..].to_vec(), feet }
+    Timeline { points, strikes: starts[1..].to_vec(), switches, feet }
 }

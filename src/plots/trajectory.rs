@@ -14,9 +14,17 @@ fn angle_pairs<const N: usize, W: Walker<N>>(w: &W) -> Vec<(usize, Option<usize>
         .collect()
 }
 
-fn with_strikes(mut fig: Figure, strikes: &[f64]) -> Figure {
-    for (k, t) in strikes.iter().enumerate() {
+/// The heel strikes and the impacts inside the steps (knee strikes) as vertical lines, each
+/// kind labelled once.
+fn with_strikes<const N: usize>(mut fig: Figure, tl: &Timeline<N>) -> Figure {
+    for (k, t) in tl.strikes.iter().enumerate() {
         fig = fig.vline(*t, if k == 0 { "heel strike" } else { "" });
+    }
+    let mut named: Vec<&str> = Vec::new();
+    for (t, name) in &tl.switches {
+        let label = if named.contains(name) { "" } else { name };
+        named.push(name);
+        fig = fig.vline(*t, label);
     }
     fig
 }
@@ -33,7 +41,7 @@ pub fn angles_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> F
         let pts = split_at_strikes(tl, |_, x| x[i]);
         fig = fig.with_series(Series::new(w.state_names()[i], pts).color(i));
     }
-    with_strikes(fig, &tl.strikes)
+    with_strikes(fig, tl)
 }
 
 /// Points of `value` along the timeline with a break (NaN) at each heel strike, so the jump of
@@ -92,7 +100,7 @@ pub fn phase_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Fi
     fig
 }
 
-/// The hip's path in the world, with the slope.
+/// The hip's path in the world, with the slope, at equal aspect.
 pub fn hip_path_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Figure {
     let u = w.units();
     let mut hip = Vec::new();
@@ -115,6 +123,8 @@ pub fn hip_path_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) ->
     )
     .line("hip", hip, 0)
     .line("ground", vec![(first[0], first[1]), (last[0], last[1])], 7)
+    // one length unit as long across as up, so the slope is drawn at its own angle
+    .equal_aspect(true)
     .markers("contact points", tl.feet.iter().map(|p| (p[0], p[1])).collect(), 7)
 }
 
@@ -132,5 +142,5 @@ pub fn grf_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Figu
     )
     .line("normal", normal, 0)
     .line("along the slope", tangential, 1);
-    with_strikes(fig, &tl.strikes)
+    with_strikes(fig, tl)
 }

@@ -16,6 +16,23 @@ use super::svgutil::{n, svg_open, text_width, xml_escape};
 
 /// Colour of cells whose category index has no legend entry.
 const UNCLASSIFIED: &str = "#eeeeee";
+/// The cells of an ordered map with no value: a mid grey, unlike every colour of the ramp.
+const NO_VALUE: &str = "#bdbdbd";
+
+/// Stops of the viridis ramp (van der Walt & Smith 2015), perceptually uniform and ordered in
+/// lightness from dark blue to yellow.
+const VIRIDIS: [(u8, u8, u8); 5] =
+    [(0x44, 0x01, 0x54), (0x3b, 0x52, 0x8b), (0x21, 0x91, 0x8c), (0x5e, 0xc9, 0x62), (0xfd, 0xe7, 0x25)];
+
+/// The ramp at `t` in [0, 1] as `#rrggbb`.
+fn sequential(t: f64) -> String {
+    let x = t.clamp(0.0, 1.0) * (VIRIDIS.len() - 1) as f64;
+    let k = (x.floor() as usize).min(VIRIDIS.len() - 2);
+    let f = x - k as f64;
+    let mix = |a: u8, b: u8| (a as f64 + (b as f64 - a as f64) * f).round() as u8;
+    let (a, b) = (VIRIDIS[k], VIRIDIS[k + 1]);
+    format!("#{:02x}{:02x}{:02x}", mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
 
 /// A grid of `nx`×`ny` cells over `x_range`×`y_range`, each cell holding a
 /// category index (its palette colour is the index itself).
@@ -39,8 +56,14 @@ pub struct CellMap {
     /// row 0 is at the bottom (`y_range.0`). An index `>= categories.len()`
     /// (e.g. `usize::MAX`) is drawn light grey as "unclassified"; missing cells too.
     pub cells: Vec<usize>,
-    /// Legend labels; category `k` is drawn in palette colour `k`.
+    /// Legend labels; category `k` is drawn in palette colour `k`, except the first
+    /// [`ordered`](Self::ordered) ones.
     pub categories: Vec<String>,
+    /// How many of the first categories are bands of an ordered quantity (a contour map's
+    /// speed bands): they are drawn on a sequential ramp, dark to light, not in the
+    /// qualitative palette; the categories after them keep theirs, and a last category
+    /// after the bands (no gait) is drawn grey.
+    pub ordered: usize,
     /// Labelled crosses in data coordinates (e.g. fixed points).
     pub marks: Vec<(f64, f64, String)>,
     /// Picture width in px (default 800).
@@ -70,6 +93,7 @@ impl CellMap {
             ny,
             cells: vec![0; nx * ny],
             categories: Vec::new(),
+            ordered: 0,
             marks: Vec::new(),
             width: 800,
             height: 600,
@@ -108,19 +132,32 @@ pub fn to_svg(map: &CellMap) -> String {
         let widest = map.categories.iter().map(|c| text_width(c, 12.0)).fold(0.0, f64::max);
         (widest + 40.0).min(wf * 0.35)
     };
+    // names longer than the legend is wide are wrapped, never cut at the picture's edge
+    let legend_lines: Vec<Vec<String>> =
+        map.categories.iter().map(|c| wrap_words(c, legend_w - 40.0, 12.0)).collect();
     let top = 44.0;
     let bottom = 56.0;
     let ph = (hf - top - bottom).max(10.0);
-    let left = left_margin(yr, ph);
+    let left = left_margin(yr, ph, false);
     let pw = (wf - left - 20.0 - legend_w).max(10.0);
-    let area = PlotArea { x0: left, x1: left + pw, y0: top, y1: top + ph, xr, yr, x_log: false };
+    let area =
+        PlotArea { x0: left, x1: left + pw, y0: top, y1: top + ph, xr, yr, x_log: false, y_log: false };
     let mut out = svg_open(w, h);
     out.push_str(&area.clip_def("map-area"));
     title_svg(&mut out, &map.title, wf);
 
     let ncat = map.categories.len();
+    let ordered = map.ordered.min(ncat);
     let color_of = |c: usize| {
-        if c < ncat || ncat == 0 { palette::hex_light(c, 0.25) } else { UNCLASSIFIED.to_string() }
+        if c < ordered {
+            sequential(c as f64 / (ordered.max(2) - 1) as f64)
+        } else if ordered > 0 && c < ncat {
+            NO_VALUE.to_string()
+        } else if c < ncat || ncat == 0 {
+            palette::hex_light(c, 0.25)
+        } else {
+            UNCLASSIFIED.to_string()
+        }
     };
     out.push_str("<g class=\"cells\" shape-rendering=\"crispEdges\" clip-path=\"url(#map-area)\">\n");
     if map.nx > 0 && map.ny > 0 {
@@ -190,28 +227,38 @@ pub fn to_svg(map: &CellMap) -> String {
     if ncat > 0 {
         let lx = area.x1 + 12.0;
         let ly = area.y0;
-        let row = 22.0;
+        let (row, line) = (22.0, 14.0);
+        let height: f64 = legend_lines.iter().map(|l| row + line * (l.len().max(1) - 1) as f64).sum();
         let _ = writeln!(
             out,
             "<g class=\"legend\" font-size=\"12\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" stroke=\"#cccccc\"/>",
             n(lx),
             n(ly),
             n(legend_w - 4.0),
-            n(row * ncat as f64 + 8.0)
+            n(height + 8.0)
         );
+        let mut cy = ly + 15.0;
         for (k, name) in map.categories.iter().enumerate() {
-            let cy = ly + 15.0 + row * k as f64;
+            let mut text = String::new();
+            for (i, l) in legend_lines[k].iter().enumerate() {
+                let _ = write!(
+                    text,
+                    "<tspan x=\"{}\" y=\"{}\">{}</tspan>",
+                    n(lx + 28.0),
+                    n(cy + 4.0 + line * i as f64),
+                    xml_escape(l)
+                );
+            }
             let _ = writeln!(
                 out,
                 "<g class=\"legend-entry\" data-name=\"{nm}\"><rect x=\"{}\" y=\"{}\" width=\"16\" height=\"14\" fill=\"{}\" stroke=\"#888888\" stroke-width=\"0.5\"/>\
-                 <text x=\"{}\" y=\"{}\" fill=\"#222222\">{nm}</text></g>",
+                 <text fill=\"#222222\">{text}</text></g>",
                 n(lx + 6.0),
                 n(cy - 7.0),
                 color_of(k),
-                n(lx + 28.0),
-                n(cy + 4.0),
                 nm = xml_escape(name)
             );
+            cy += row + line * (legend_lines[k].len().max(1) - 1) as f64;
         }
         out.push_str("</g>\n");
     }
@@ -228,6 +275,21 @@ impl Picture for CellMap {
     }
 }
 
+/// `text` broken at spaces into lines at most `width` px wide (a longer word keeps its own line).
+fn wrap_words(text: &str, width: f64, size: f64) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        match lines.last_mut() {
+            Some(l) if text_width(&format!("{l} {word}"), size) <= width => {
+                l.push(' ');
+                l.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -239,6 +301,43 @@ mod tests {
         m.cells = vec![0, 0, 1, 1, 0, 1, 1, 0, 7, 7, 7, 7];
         m.marks = vec![(0.0, 1.0, "fixed point".into())];
         m
+    }
+
+    #[test]
+    fn ordered_bands_use_a_sequential_ramp_and_no_value_is_grey() {
+        // issue 11, item 12: contour bands were drawn in the qualitative palette, the top one
+        // close to the "no gait" grey
+        let lightness = |hex: &str| {
+            let v = |k: usize| u8::from_str_radix(&hex[k..k + 2], 16).unwrap() as f64;
+            0.2126 * v(1) + 0.7152 * v(3) + 0.0722 * v(5)
+        };
+        let ramp: Vec<f64> = (0..8).map(|b| lightness(&sequential(b as f64 / 7.0))).collect();
+        assert!(ramp.windows(2).all(|w| w[1] > w[0]), "ramp lightness {ramp:?}");
+        let mut m = map();
+        m.categories = vec!["a".into(), "b".into(), "c".into(), "no gait found".into()];
+        m.ordered = 3;
+        m.cells = vec![0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3];
+        let svg = to_svg(&m);
+        assert!(svg.contains(NO_VALUE) && svg.contains(&sequential(1.0)));
+    }
+
+    #[test]
+    fn long_legend_names_wrap_inside_the_picture() {
+        // issue 11, item 12: the basin legend was cut off at the right edge
+        let mut m = map();
+        m.categories = vec![
+            "walks: long-period gait".into(),
+            "falls: hip hit the ground (stance leg reached the slope)".into(),
+        ];
+        let svg = to_svg(&m);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let spans: Vec<_> = doc.descendants().filter(|n| n.has_tag_name("tspan")).collect();
+        assert!(spans.len() > 2, "the long name is wrapped");
+        for t in spans {
+            let x: f64 = t.attribute("x").unwrap().parse().unwrap();
+            let right = x + text_width(t.text().unwrap(), 12.0);
+            assert!(right <= m.width as f64, "legend text '{}' ends at {right} px", t.text().unwrap());
+        }
     }
 
     #[test]

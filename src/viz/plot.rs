@@ -125,6 +125,8 @@ pub struct Figure {
     pub height: u32,
     /// Logarithmic x axis (points with x ≤ 0 are treated as non-finite).
     pub x_log: bool,
+    /// Logarithmic y axis (points with y ≤ 0 are treated as non-finite).
+    pub y_log: bool,
     /// Fixed x range; `None` = automatic with a small margin.
     pub x_range: Option<(f64, f64)>,
     /// Fixed y range; `None` = automatic with a small margin.
@@ -146,6 +148,7 @@ impl Figure {
             width: 800,
             height: 600,
             x_log: false,
+            y_log: false,
             x_range: None,
             y_range: None,
         }
@@ -199,6 +202,11 @@ impl Figure {
         self.x_log = on;
         self
     }
+    /// Logarithmic y axis.
+    pub fn y_log(mut self, on: bool) -> Self {
+        self.y_log = on;
+        self
+    }
     /// Fixes the x range.
     pub fn x_range(mut self, lo: f64, hi: f64) -> Self {
         self.x_range = Some((lo, hi));
@@ -228,6 +236,7 @@ pub(crate) struct PlotArea {
     pub xr: (f64, f64),
     pub yr: (f64, f64),
     pub x_log: bool,
+    pub y_log: bool,
 }
 
 const CLAMP: f64 = 1e5;
@@ -242,8 +251,12 @@ impl PlotArea {
         (self.x0 + (v - a) / (b - a) * (self.x1 - self.x0)).clamp(-CLAMP, CLAMP)
     }
     pub fn py(&self, y: f64) -> f64 {
-        let (a, b) = self.yr;
-        (self.y1 - (y - a) / (b - a) * (self.y1 - self.y0)).clamp(-CLAMP, CLAMP)
+        let (a, b, v) = if self.y_log {
+            (self.yr.0.log10(), self.yr.1.log10(), y.log10())
+        } else {
+            (self.yr.0, self.yr.1, y)
+        };
+        (self.y1 - (v - a) / (b - a) * (self.y1 - self.y0)).clamp(-CLAMP, CLAMP)
     }
     fn x_ticks(&self) -> Vec<(f64, String)> {
         if self.x_log {
@@ -255,7 +268,7 @@ impl PlotArea {
         }
     }
     fn y_ticks(&self) -> Vec<(f64, String)> {
-        y_ticks_for(self.yr, self.y1 - self.y0)
+        y_ticks_for(self.yr, self.y1 - self.y0, self.y_log)
     }
 
     /// Clip path definition with id `id`.
@@ -356,7 +369,10 @@ impl PlotArea {
     }
 }
 
-fn y_ticks_for(yr: (f64, f64), height_px: f64) -> Vec<(f64, String)> {
+fn y_ticks_for(yr: (f64, f64), height_px: f64, log: bool) -> Vec<(f64, String)> {
+    if log {
+        return log_ticks(yr.0, yr.1).into_iter().map(|v| (v, format_log_tick(v))).collect();
+    }
     let target = (height_px / 60.0).round().clamp(2.0, 10.0) as usize;
     let (step, t) = nice_ticks(yr.0, yr.1, target);
     t.into_iter().map(|v| (v, format_tick(v, step))).collect()
@@ -373,8 +389,8 @@ pub(crate) fn title_svg(out: &mut String, title: &str, width: f64) {
 }
 
 /// Left margin in px needed for y tick labels and the y label.
-pub(crate) fn left_margin(yr: (f64, f64), height_px: f64) -> f64 {
-    let widest = y_ticks_for(yr, height_px).iter().map(|(_, l)| text_width(l, 12.0)).fold(0.0, f64::max);
+pub(crate) fn left_margin(yr: (f64, f64), height_px: f64, log: bool) -> f64 {
+    let widest = y_ticks_for(yr, height_px, log).iter().map(|(_, l)| text_width(l, 12.0)).fold(0.0, f64::max);
     widest + 8.0 + 12.0 + 22.0
 }
 
@@ -405,8 +421,8 @@ fn pad_log_range(lo: f64, hi: f64) -> (f64, f64) {
     (lo / f, hi * f)
 }
 
-fn finite(x: f64, y: f64, x_log: bool) -> bool {
-    x.is_finite() && y.is_finite() && (!x_log || x > 0.0)
+fn finite(x: f64, y: f64, x_log: bool, y_log: bool) -> bool {
+    x.is_finite() && y.is_finite() && (!x_log || x > 0.0) && (!y_log || y > 0.0)
 }
 
 /// Computes the data ranges of a figure.
@@ -414,7 +430,7 @@ fn data_ranges(fig: &Figure) -> ((f64, f64), (f64, f64)) {
     let mut xs = (f64::INFINITY, f64::NEG_INFINITY);
     let mut ys = (f64::INFINITY, f64::NEG_INFINITY);
     let mut add = |x: f64, y: f64| {
-        if finite(x, y, fig.x_log) {
+        if finite(x, y, fig.x_log, fig.y_log) {
             xs = (xs.0.min(x), xs.1.max(x));
             ys = (ys.0.min(y), ys.1.max(y));
         }
@@ -446,10 +462,12 @@ fn data_ranges(fig: &Figure) -> ((f64, f64), (f64, f64)) {
     } else {
         pad_range(xs.0, xs.1, 0.03)
     };
-    let yr = if let Some(r) = valid_range(fig.y_range, false) {
+    let yr = if let Some(r) = valid_range(fig.y_range, fig.y_log) {
         r
     } else if !have_y {
-        (0.0, 1.0)
+        if fig.y_log { (1.0, 10.0) } else { (0.0, 1.0) }
+    } else if fig.y_log {
+        pad_log_range(ys.0, ys.1)
     } else {
         pad_range(ys.0, ys.1, 0.05)
     };
@@ -509,16 +527,25 @@ pub fn to_svg(fig: &Figure) -> String {
     let bottom = 56.0;
     let right = 20.0 + legend_w;
     let ph = (h - top - bottom).max(10.0);
-    let mut left = left_margin(yr, ph);
+    let mut left = left_margin(yr, ph, fig.y_log);
     let mut pw = (w - left - right).max(10.0);
-    if fig.equal_aspect && !fig.x_log {
+    if fig.equal_aspect && !fig.x_log && !fig.y_log {
         equalise(&mut xr, &mut yr, pw, ph);
         // y ticks may have changed width: recompute once
-        left = left_margin(yr, ph);
+        left = left_margin(yr, ph, fig.y_log);
         pw = (w - left - right).max(10.0);
         equalise(&mut xr, &mut yr, pw, ph);
     }
-    let area = PlotArea { x0: left, x1: left + pw, y0: top, y1: top + ph, xr, yr, x_log: fig.x_log };
+    let area = PlotArea {
+        x0: left,
+        x1: left + pw,
+        y0: top,
+        y1: top + ph,
+        xr,
+        yr,
+        x_log: fig.x_log,
+        y_log: fig.y_log,
+    };
 
     let mut out = super::svgutil::svg_open(fig.width.max(50), fig.height.max(50));
     out.push_str(&area.clip_def("plot-area"));
@@ -543,6 +570,8 @@ pub fn to_svg(fig: &Figure) -> String {
     // vertical lines
     if !fig.vlines.is_empty() {
         out.push_str("<g class=\"vlines\" clip-path=\"url(#plot-area)\">\n");
+        // each label takes the first row where it overlaps no earlier label
+        let mut placed: Vec<(f64, f64, usize)> = Vec::new();
         for (x, label) in &fig.vlines {
             if !(x.is_finite() && (!fig.x_log || *x > 0.0)) {
                 continue;
@@ -556,11 +585,19 @@ pub fn to_svg(fig: &Figure) -> String {
                 n(area.y1)
             );
             if !label.is_empty() {
+                let width = text_width(label, 10.0);
+                let right_edge = px + 3.0 + width > area.x1;
+                let (lo, hi) =
+                    if right_edge { (px - 3.0 - width, px - 3.0) } else { (px + 3.0, px + 3.0 + width) };
+                let row = (0..)
+                    .find(|r| !placed.iter().any(|&(a, b, pr)| pr == *r && lo < b + 4.0 && a < hi + 4.0))
+                    .unwrap_or(0);
+                placed.push((lo, hi, row));
                 let _ = write!(
                     out,
                     "<text class=\"vline-label\" x=\"{}\" y=\"{}\" font-size=\"10\" fill=\"#555555\">{}</text>",
-                    n(px + 3.0),
-                    n(area.y0 + 12.0),
+                    n(lo),
+                    n(area.y0 + 12.0 + 12.0 * row as f64),
                     xml_escape(label)
                 );
             }
@@ -582,7 +619,7 @@ pub fn to_svg(fig: &Figure) -> String {
             let mut d = String::new();
             let mut pen_down = false;
             for &(x, y) in &s.points {
-                if !finite(x, y, fig.x_log) {
+                if !finite(x, y, fig.x_log, fig.y_log) {
                     if s.breaks {
                         pen_down = false;
                     }
@@ -601,7 +638,7 @@ pub fn to_svg(fig: &Figure) -> String {
         if s.style.has_markers() {
             let _ = write!(out, "<g class=\"markers\" fill=\"{color}\" stroke=\"none\">");
             for &(x, y) in &s.points {
-                if finite(x, y, fig.x_log) {
+                if finite(x, y, fig.x_log, fig.y_log) {
                     marker_svg(&mut out, area.px(x), area.py(y), 3.0);
                 }
             }
@@ -614,7 +651,7 @@ pub fn to_svg(fig: &Figure) -> String {
     if !fig.annotations.is_empty() {
         out.push_str("<g class=\"annotations\" font-size=\"12\">\n");
         for a in &fig.annotations {
-            if !finite(a.x, a.y, fig.x_log) {
+            if !finite(a.x, a.y, fig.x_log, fig.y_log) {
                 continue;
             }
             let (x, y) = (area.px(a.x), area.py(a.y));

@@ -17,7 +17,7 @@
 //!   Q+ = [[m l b c - m a^2 - (mh + m) l^2, m l b c - m b^2], [m l b c, -m b^2]].
 //!
 //! Actuation adds generalized forces `u` to `r`: a hip torque `tau` held constant through the
-//! step (seed 003, McGeer, Sec. 5), positive swinging the swing leg forward (decreasing
+//! step (McGeer 1991, Sec. 5), positive swinging the swing leg forward (decreasing
 //! `theta_sw`), reacts on the stance leg: `u = (tau, -tau)`; the controlled-symmetry law of Spong and Bullo (2005, "Controlled
 //! symmetries and passive walking", IEEE TAC 50(7)) with a virtual slope `beta` replaces
 //! gravity by gravity turned through `beta`, `u = G(q) - G(q + beta)` with `G = dV/dq` (the
@@ -31,7 +31,7 @@
 //! angles turned by `phi`. Asano's walker has arc feet and only a hip actuator; with point feet
 //! this needs the ankle torque too (the arc-footed, hip-only form is not built here).
 //!
-//! Torso lean (seed 003, McGeer, eqs. 16-19): a torso of mass `m_T` with its centre `c_T`
+//! Torso lean (McGeer 1991, eqs. 16-19): a torso of mass `m_T` with its centre `c_T`
 //! from the hip, held at a lean `beta` (positive reclining backward) by a torque against the
 //! stance leg. Held at a fixed angle the torso only translates with the hip, so its mass joins
 //! the hip mass; the holding torque is McGeer's quasi-static `T_H = -m_T g c_T sin(beta)`
@@ -67,7 +67,7 @@ const HIP_TORQUE: ParamSpec = ParamSpec {
     max: f64::INFINITY,
     open: true,
     kind: ParamKind::Real,
-    description: "hip torque swinging the swing leg forward, constant through the step (McGeer 1990)",
+    description: "hip torque swinging the swing leg forward, constant through the step (McGeer 1991 Sec. 5)",
 };
 
 const VIRTUAL_SLOPE: ParamSpec = ParamSpec::angle(
@@ -92,21 +92,21 @@ const PUSHOFF: ParamSpec = ParamSpec::non_negative(
 const PUSHOFF_ANGLE: ParamSpec = ParamSpec::angle(
     "pushoff_angle",
     0.0,
-    "direction of the push-off from the trailing leg's axis, positive forward (0: along the leg; McGeer 1990 Fig. 14)",
+    "direction of the push-off from the trailing leg's axis, positive forward (0: along the leg; McGeer 1991 Fig. 14)",
 );
 
 const PUSHOFF_WORK: ParamSpec = ParamSpec::non_negative(
     "pushoff_work",
     "J",
     f64::INFINITY,
-    "work of the push-off per step, its impulse solved at each heel strike (McGeer 1990 Fig. 14's impulse energy)",
+    "work of the push-off per step, its impulse solved at each heel strike (McGeer 1991 Fig. 14's impulse energy)",
 );
 
 const TORSO_MASS: ParamSpec = ParamSpec::non_negative(
     "torso_mass",
     "kg",
     f64::INFINITY,
-    "torso mass m_T, held at the lean torso_lean above the hip (McGeer 1990)",
+    "torso mass m_T, held at the lean torso_lean above the hip (McGeer 1991 eqs. 16-19)",
 );
 
 const TORSO_COM: ParamSpec = ParamSpec {
@@ -206,11 +206,22 @@ impl CompassGait {
     pub fn new(name: &'static str, mut params: Params) -> Result<Self> {
         let (mut a, mut b, mut l) = (params.get("a"), params.get("b"), params.get("l"));
         let set_ab = params.was_set("a") || params.was_set("b");
+        params.derived.clear();
         if params.was_set("l") && !set_ab {
             let s = l / (a + b);
+            if s != 1.0 {
+                params.derived.push(format!(
+                    "l = {l} m: a and b scaled in proportion, from {a} and {b} to {} and {} m (l = a + b)",
+                    a * s,
+                    b * s
+                ));
+            }
             a *= s;
             b *= s;
         } else if set_ab && !params.was_set("l") {
+            if a + b != l {
+                params.derived.push(format!("l = a + b = {a} + {b} = {} m (was {l} m)", a + b));
+            }
             l = a + b;
         } else if (a + b - l).abs() > 1e-9 * l {
             return Err(AmblerError::Inconsistent {

@@ -8,7 +8,7 @@
 //!          [-m b c1, m b s1, m b^2, 0], [-m b c2, m b s2, 0, m b^2]],   M = mh + 2 m,
 //! foot `i` at `hip - l (sin theta_i, cos theta_i)`.
 //!
-//! Direction (McGeer 1990, Sec. 4 and Fig. 14: the impulse has a magnitude and a direction; the
+//! Direction (McGeer 1991, Sec. 4 and Fig. 14: the impulse has a magnitude and a direction; the
 //! same convention as the simplest walker, `simplest.rs`): the impulse points at `beta` from the
 //! trailing leg's axis `e1 = (s1, c1)` (foot to hip), positive turned forward, towards
 //! `f1 = (c1, -s1)`, the direction in which the hip moves about the trailing foot:
@@ -31,7 +31,7 @@
 //! the non-negative root, solved from the pre-impact state (generic over `Real`, so the exact
 //! Jacobian carries `dP/dx`).
 //!
-//! Validity (McGeer 1990, Sec. 4, "a non-physical downward pull"), as for the simplest walker:
+//! Validity (McGeer 1991, Sec. 4, "a non-physical downward pull"), as for the simplest walker:
 //! with the slope normal `n = (sin gamma, cos gamma)` the heel-strike impulse must press on the
 //! ground, `Lambda . n > 0`, and the push-off must not pull the trailing foot down,
 //! `P d . n = P cos(theta_1 + beta - gamma) >= 0`.

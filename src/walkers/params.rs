@@ -124,6 +124,9 @@ pub struct Params {
     pub values: Vec<f64>,
     /// Which parameters the user set explicitly.
     pub set_by_user: Vec<bool>,
+    /// Parameters the walker changed to stay consistent with the ones set (the compass gait's
+    /// `l = a + b`), each said in a sentence for the user.
+    pub derived: Vec<String>,
 }
 
 impl Params {
@@ -133,6 +136,7 @@ impl Params {
             specs,
             values: specs.iter().map(|s| s.default).collect(),
             set_by_user: vec![false; specs.len()],
+            derived: Vec::new(),
         }
     }
 

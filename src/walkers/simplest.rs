@@ -24,7 +24,7 @@
 //! is in Kuo's own step-to-step transition code (`s2stransition.m` of his walking toolbox),
 //! which also adds `P^2 / 2` of kinetic energy at the push-off.
 //!
-//! Push-off direction (McGeer 1990, Sec. 4 and Fig. 14, where the impulse has a magnitude and
+//! Push-off direction (McGeer 1991, Sec. 4 and Fig. 14, where the impulse has a magnitude and
 //! a direction): the impulse `P` may point at an angle `beta` (`pushoff_angle`) from the
 //! trailing leg's axis, positive turned forward (towards the hip's velocity). With
 //! `a = -theta- > 0` half the inter-leg angle and `v = -theta'-` the hip speed, the push-off
@@ -36,7 +36,7 @@
 //! `beta = 0` is Kuo's push-off exactly. The push-off does work `v P sin beta + P^2 / 2`; a
 //! level periodic gait needs `P = 2 v sin^2(a) / sin(2a + beta)` (Kuo's `v tan a` at 0).
 //!
-//! Push-off by its work (McGeer 1990, Fig. 14, whose axes are the impulse's *energy* and
+//! Push-off by its work (McGeer 1991, Fig. 14, whose axes are the impulse's *energy* and
 //! direction): with `pushoff_work = E` (units `M g l`) the impulse is solved at each heel strike
 //! from the state just before it so that it does exactly the work `E`:
 //!   P^2 / 2 + (v sin beta) P - E = 0,   P = -v sin beta + sqrt(v^2 sin^2 beta + 2 E),
@@ -46,7 +46,7 @@
 //! over `Real`, and the exact stride Jacobian carries `dP/dtheta'-`. `pushoff` and
 //! `pushoff_work` are two ways to give the same impulse: at most one may be non-zero.
 //!
-//! Validity (McGeer 1990, Sec. 4: where "the impulse would throw the model off the ground ...
+//! Validity (McGeer 1991, Sec. 4: where "the impulse would throw the model off the ground ...
 //! the heel strike impulse then becomes a non-physical downward pull"): the heel-strike
 //! impulse must compress the leading leg, so the hip must still move towards the leading foot
 //! after the push-off: `(v + P sin beta) sin 2a - P cos beta cos 2a > 0` (`P < v tan 2a` at
@@ -84,12 +84,12 @@ pub const SPECS: &[ParamSpec] = &[
         "pushoff_work",
         "M g l",
         1.0,
-        "work of the push-off per step, its impulse solved at each heel strike (McGeer 1990 Fig. 14's impulse energy)",
+        "work of the push-off per step, its impulse solved at each heel strike (McGeer 1991 Fig. 14's impulse energy)",
     ),
     ParamSpec::angle(
         "pushoff_angle",
         0.0,
-        "direction of the push-off from the trailing leg's axis, positive forward (0: along the leg, Kuo 2002; McGeer 1990 Fig. 14)",
+        "direction of the push-off from the trailing leg's axis, positive forward (0: along the leg, Kuo 2002; McGeer 1991 Fig. 14)",
     ),
     ParamSpec::non_negative(
         "kick",
@@ -201,8 +201,13 @@ impl SimplestWalker {
         (p * s, p * c)
     }
 
+    /// Whether a push-off acts at heel strike (`pushoff` or `pushoff_work` non-zero).
+    pub fn pushes_off(&self) -> bool {
+        self.pushoff != 0.0 || self.pushoff_work != 0.0
+    }
+
     /// The validity margins of the heel-strike transition from the state just before it
-    /// (module docs, McGeer 1990 Sec. 4), in units of `M sqrt(g l)`; each must be positive
+    /// (module docs, McGeer 1991 Sec. 4), in units of `M sqrt(g l)`; each must be positive
     /// (the push-off margin may be zero, when there is no push-off).
     pub fn impact_margins(&self, pre: &[f64; 4]) -> ImpactMargins {
         if self.pump != 0.0 {
@@ -421,7 +426,12 @@ impl Walker<4> for SimplestWalker {
         }
         pump::energy(self.gamma, self.pump, pre) - pump::energy(self.gamma, self.pump, start)
     }
+    /// The push-off's margins; none without a push-off, whose heel strike always compresses
+    /// the leading leg (margin `v sin 2a > 0`).
     fn impact_columns(&self) -> Vec<String> {
+        if !self.pushes_off() {
+            return Vec::new();
+        }
         vec![
             "heel-strike compression margin [M sqrt(g l)]".into(),
             "push-off normal impulse [M sqrt(g l)]".into(),
@@ -429,11 +439,14 @@ impl Walker<4> for SimplestWalker {
         ]
     }
     fn impact_values(&self, _mode: usize, pre: &[f64; 4]) -> Vec<f64> {
+        if !self.pushes_off() {
+            return Vec::new();
+        }
         let m = self.impact_margins(pre);
         vec![m.heel_strike, m.pushoff, self.pushoff_impulse(pre)]
     }
     fn impact_admissible(&self, pre: &[f64; 4]) -> Option<bool> {
-        Some(self.impact_margins(pre).valid())
+        self.pushes_off().then(|| self.impact_margins(pre).valid())
     }
     fn mass_points<D: Real>(&self, x: &[D; 4]) -> Vec<(f64, [D; 2])> {
         vec![(1.0, self.hip(x))]

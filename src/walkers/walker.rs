@@ -93,7 +93,7 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
         Vec::new()
     }
     /// Whether the impulses of the heel strike from `pre` are physical: the push-off pushes on
-    /// the ground and the heel-strike impulse compresses the leading leg (McGeer 1990, Sec. 4:
+    /// the ground and the heel-strike impulse compresses the leading leg (McGeer 1991, Sec. 4:
     /// otherwise "the heel strike impulse then becomes a non-physical downward pull"); `None`
     /// when the walker does not check.
     fn impact_admissible(&self, _pre: &[f64; N]) -> Option<bool> {
@@ -109,7 +109,7 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     /// short- and long-period gaits).
     fn gait_names(&self, count: usize) -> Vec<String> {
         match count {
-            1 => vec!["gait".into()],
+            1 => vec![crate::gait::ONLY_GAIT.into()],
             2 => vec!["short-period".into(), "long-period".into()],
             n => (1..=n).map(|i| format!("gait-{i}")).collect(),
         }

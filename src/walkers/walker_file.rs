@@ -54,7 +54,8 @@ struct Doc {
 #[serde(deny_unknown_fields)]
 struct ParamEntry {
     name: Spanned<String>,
-    value: Spanned<f64>,
+    /// A number, or an expression of constants as the source writes it (`"asin(7.25 / 144)"`).
+    value: Spanned<Num>,
     unit: String,
     min: Option<f64>,
     max: Option<f64>,
@@ -241,10 +242,21 @@ impl WalkerFile {
             if specs.iter().any(|s: &ParamSpec| s.name == name) {
                 return Err(err(p.name.span(), "name", format!("parameter '{name}' is given twice")));
             }
+            let default = match p.value.get_ref() {
+                Num::Number(x) => *x,
+                Num::Expr(text) => eval(text, &HashMap::new()).map_err(|m| {
+                    let m = if m.starts_with("unknown parameter") {
+                        format!("'{text}' is not a number or an expression of constants (a value cannot name a parameter)")
+                    } else {
+                        m
+                    };
+                    err(p.value.span(), &format!("{name}.value"), m)
+                })?,
+            };
             let spec = ParamSpec {
                 name: leak(name),
                 unit: leak(&p.unit),
-                default: *p.value.get_ref(),
+                default,
                 min: p.min.unwrap_or(f64::NEG_INFINITY),
                 max: p.max.unwrap_or(f64::INFINITY),
                 open: !p.closed,

@@ -318,7 +318,7 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
         }
         values
     }
-    /// For straight legs without a torso, McGeer's names (seed 003, Table 1): the mode whose
+    /// For straight legs without a torso, McGeer's names (McGeer 1991, Table 1): the mode whose
     /// eigenvector is mostly the swing leg's rate is "swing"; of the other two, the one
     /// mostly in the leg angle (a mismatch of step length and speed) is "totter" and the one
     /// with comparable angle and stance rate is "speed". The eigenvalue that is zero because
@@ -397,7 +397,7 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
         self.pushoff.map_or(0.0, |p| p.work(&self.model, mode, pre))
     }
     /// With a push-off: the heel-strike impulse presses on the ground and the push-off pushes
-    /// (McGeer 1990, Sec. 4); `None` for the passive walker.
+    /// (McGeer 1991, Sec. 4); `None` for the passive walker.
     fn impact_admissible(&self, pre: &[f64; N]) -> Option<bool> {
         let p = self.pushoff?;
         let mode = self.mode_names().len() - 1;
