@@ -13,7 +13,7 @@ use ambler::hybrid::{Sample, StepRecord, Trajectory, simulate, simulate_streamin
 use ambler::io::{StagedFile, create_staged};
 use ambler::num::Options;
 use ambler::plots::{angles_figure, grf_figure, hip_path_figure, phase_figure, timeline};
-use ambler::walkers::{AnyWalker, Walker, build};
+use ambler::walkers::{AnyWalker, Walker};
 use ambler::with_walker;
 use anyhow::{Context, Result, bail};
 use std::io::Write;
@@ -31,7 +31,7 @@ pub fn prepare(run: &RunArgs) -> Result<(AnyWalker, Options)> {
     if run.steps == 0 || run.steps > 10_000_000 {
         bail!("--steps {} is outside its valid range [1, 10000000]", run.steps);
     }
-    Ok((build(&run.walker.model, &run.walker.set)?, integrator_options(&run.walker)?))
+    Ok((super::build_walker(&run.walker.model, &run.walker.set)?, integrator_options(&run.walker)?))
 }
 
 /// Walk from the start the arguments give, recording samples every `sample_dt` if set.

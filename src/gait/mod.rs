@@ -10,6 +10,7 @@ mod eigen;
 mod first_passage;
 mod gaits;
 mod markov;
+mod names;
 mod newton;
 mod rough_stride;
 mod scaling;
@@ -32,6 +33,7 @@ pub use first_passage::{Passage, PassageSpec, PassageStats, first_passage, histo
 pub use gaits::{Gait, GaitSearch, collision_loss, find_gaits, gait_from_fixed_point};
 pub use markov::{ChainSpec, Metastable, NodeWalkers, Row, metastable, transition_row, transition_rows};
 pub use nalgebra::Complex;
+pub use names::{ONLY_GAIT, gait_label, the_gait, the_gait_capitalised};
 pub use newton::{FixedPoint, NewtonOptions, fixed_point};
 pub use rough_stride::{RoughStride, SLOPE, check_tiltable, fall_cause};
 pub use scaling::{PowerLaw, fit_power_law};
