@@ -76,7 +76,6 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
             walker,
             plain: Integrator::new(options, N),
             with_sens: Integrator::new(options, N + N * N),
-            time_limit,
         }
     }
 
