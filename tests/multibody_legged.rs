@@ -1,7 +1,7 @@
 //! The multibody core against today's pair-formula kernel (`mech::pairs`, `dynamics.rs`,
 //! `impact.rs`): every preset in `models/*.toml` rebuilt as a planar tree
 //! ([`LeggedTree`]) gives the same mass matrix, bias, energy, constrained accelerations and
-//! ground force, heel-strike and knee-strike impulses, to 1e-12 at random states in every
+//! ground force, heel-strike (with and without a push-off) and knee-strike impulses, to 1e-12 at random states in every
 //! phase; and the compass gait's tree equals the closed form of Goswami, Thuilot & Espiau
 //! (1998).
 
@@ -11,7 +11,7 @@
 use ambler::hybrid::HybridModel;
 use ambler::mech::multibody::{
     Constraint, Data, LeggedTree, angular_acceleration, angular_velocity, constrained_dynamics, energy,
-    forward_kinematics, impulse_solve, point_velocity,
+    forward_kinematics, impulse_solve, point_jacobian, point_velocity,
 };
 use ambler::mech::{self, MAX_LINKS, Model};
 use ambler::walkers::{AnyWalker, CompassGait, FILE_MODELS, build};
@@ -157,7 +157,7 @@ fn check<const N: usize>(name: &str, model: &Model) {
             let (post, imp) = mech::heel_strike(model, phase, &x);
             let mut cons = vec![Constraint::Contact(tree.swing_contact)];
             cons.extend(tree.locks(&model.impact_coord_of));
-            let (vp, lambda) = impulse_solve(&tree.model, &mut d, &q, &v, &cons).unwrap();
+            let (vp, lambda) = impulse_solve(&tree.model, &mut d, &q, &v, &cons, None).unwrap();
             let (vp, lambda) = (vp.to_vec(), lambda.to_vec());
             forward_kinematics(&tree.model, &mut d, &q, &vp).unwrap();
             let rates = link_rates(&tree, &d);
@@ -193,6 +193,27 @@ fn check<const N: usize>(name: &str, model: &Model) {
                 vn.abs(),
                 kappa,
             );
+            // with an impulse P at the hip in the same instant (a push-off, mech/pushoff.rs):
+            // the applied generalized impulse J_hip^T P
+            let push = [0.07, 0.11];
+            let (post, imp) = mech::heel_strike_pushed(model, phase, &x, Some((&model.hip, push)));
+            let (hip_body, hip_pt) = tree.body_point(&model.hip).expect("the hip moves with one link");
+            let jac = point_jacobian(&tree.model, &mut d, hip_body, hip_pt).to_vec();
+            let p: Vec<f64> =
+                (0..nv).map(|k| jac[3 * nv + k] * push[0] + jac[4 * nv + k] * push[1]).collect();
+            let (vp, lambda) = impulse_solve(&tree.model, &mut d, &q, &v, &cons, Some(&p)).unwrap();
+            let (vp, lambda) = (vp.to_vec(), lambda.to_vec());
+            forward_kinematics(&tree.model, &mut d, &q, &vp).unwrap();
+            let rates = link_rates(&tree, &d);
+            for c in 0..n {
+                let old = model.swap[model.rep[c]];
+                let what = format!("phase {phase} pushed heel strike rate {c}");
+                assert_solved(&what, name, rates[old], post[n + c], post[n + c].abs(), kappa);
+            }
+            for j in 0..2 {
+                let what = format!("phase {phase} pushed heel strike impulse {j}");
+                assert_solved(&what, name, lambda[j], imp.impulse[j], imp.impulse[j].abs(), kappa);
+            }
         }
         // knee strike: the swing knee locks, the stance foot stays
         if model.knees.is_some() {
@@ -202,7 +223,7 @@ fn check<const N: usize>(name: &str, model: &Model) {
             tree.velocity(0, &x, &mut v);
             let mut cons = vec![Constraint::Contact(tree.stance_contact)];
             cons.extend(tree.locks(&model.phases[1].coord_of));
-            let (vp, lambda) = impulse_solve(&tree.model, &mut d, &q, &v, &cons).unwrap();
+            let (vp, lambda) = impulse_solve(&tree.model, &mut d, &q, &v, &cons, None).unwrap();
             let (vp, lambda) = (vp.to_vec(), lambda.to_vec());
             forward_kinematics(&tree.model, &mut d, &q, &vp).unwrap();
             let rates = link_rates(&tree, &d);
@@ -267,7 +288,8 @@ fn compass_tree_equals_the_closed_form() {
         }
         let post = closed.reset(0, 0, &x);
         let (vp, _) =
-            impulse_solve(&tree.model, &mut d, &q, &v, &[Constraint::Contact(tree.swing_contact)]).unwrap();
+            impulse_solve(&tree.model, &mut d, &q, &v, &[Constraint::Contact(tree.swing_contact)], None)
+                .unwrap();
         let vp = vp.to_vec();
         forward_kinematics(&tree.model, &mut d, &q, &vp).unwrap();
         let rates = link_rates(&tree, &d);

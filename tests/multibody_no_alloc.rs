@@ -53,7 +53,8 @@ fn run_all<T: Real>(model: &Model, d: &mut Data<T>, q: &[T], v: &[T], tau: &[T],
     s += forward_dynamics(model, d, q, v, tau, None).unwrap()[0].re();
     s += forward_dynamics_crba(model, d, q, v, tau).unwrap()[0].re();
     s += constrained_dynamics(model, d, q, v, tau, cons).unwrap().1[0].re();
-    s += impulse_solve(model, d, q, v, cons).unwrap().1[0].re();
+    s += impulse_solve(model, d, q, v, cons, None).unwrap().1[0].re();
+    s += impulse_solve(model, d, q, v, cons, Some(tau)).unwrap().1[0].re();
     s
 }
 

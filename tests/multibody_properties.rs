@@ -206,7 +206,7 @@ proptest! {
         }
         let mut d = Data::<f64>::new(&model);
         // a state that satisfies the constraints at velocity level: project v0
-        let v = impulse_solve(&model, &mut d, &q, &v0, &constraints).unwrap().0.to_vec();
+        let v = impulse_solve(&model, &mut d, &q, &v0, &constraints, None).unwrap().0.to_vec();
         // joint forces, the floating base unactuated (so only gravity and the contact act
         // on the tree from outside)
         let mut tau = random_v(nv, &mut rng, 5.0);
@@ -263,7 +263,7 @@ proptest! {
         let (t0, h0) = (kinetic_energy(&model, &d), momentum(&model, &d));
         let pc = contact_point(&model, &d, 0);
         let l0 = angular_momentum_about(&model, &d, pc);
-        let (vp, imp) = impulse_solve(&model, &mut d, &q, &v, &constraints).unwrap();
+        let (vp, imp) = impulse_solve(&model, &mut d, &q, &v, &constraints, None).unwrap();
         let (vp, imp) = (vp.to_vec(), imp.to_vec());
         let rows = d.rows;
         let jac = d.jac[..rows * nv].to_vec();
@@ -296,9 +296,10 @@ fn wrong_sizes_and_bad_constraints_are_errors_not_panics() {
     let v = vec![0.0; model.nv];
     let e = inverse_dynamics(&model, &mut d, &q[..3], &v, &v, None).unwrap_err();
     assert!(e.to_string().contains("q has 3 entries, the model needs"), "{e}");
-    let e = impulse_solve(&model, &mut d, &q, &v, &[Constraint::Contact(5)]).unwrap_err();
+    let e = impulse_solve(&model, &mut d, &q, &v, &[Constraint::Contact(5)], None).unwrap_err();
     assert!(e.to_string().contains("contact 5 does not exist"), "{e}");
     // two locks on the same coordinate: J M^-1 J^T is singular
-    let e = impulse_solve(&model, &mut d, &q, &v, &[Constraint::Lock(6), Constraint::Lock(6)]).unwrap_err();
+    let e =
+        impulse_solve(&model, &mut d, &q, &v, &[Constraint::Lock(6), Constraint::Lock(6)], None).unwrap_err();
     assert!(e.to_string().contains("not positive definite"), "{e}");
 }

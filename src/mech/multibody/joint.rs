@@ -8,7 +8,7 @@ use crate::real::{Real, c};
 /// How a joint moves its body relative to the joint frame on the parent.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum JointKind {
-    /// Rotation `q` [rad] about a unit `axis` (joint frame axes), right-handed.
+    /// Rotation `q` \[rad\] about a unit `axis` (joint frame axes), right-handed.
     Revolute { axis: [f64; 3] },
     /// Translation `q` [m or l] along a unit `axis` (joint frame axes).
     Prismatic { axis: [f64; 3] },

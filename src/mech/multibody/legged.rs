@@ -209,6 +209,27 @@ impl LeggedTree {
         a
     }
 
+    /// The tree body and its local point of a walker point `pt` (the deepest link on its
+    /// path carries it), if it moves with one link.
+    pub fn body_point(&self, pt: &Point) -> Option<(usize, [f64; 3])> {
+        let nl = self.legged.nl();
+        let link = (0..nl).filter(|&k| pt.on(k)).max_by_key(|&k| self.depth(k)).unwrap_or(0);
+        let mut base = self.legged.links[link].origin;
+        base.ab[link] = [0.0, 0.0];
+        local(pt, &base, link, nl).map(|p| (self.body_of_link[link], p))
+    }
+
+    /// Number of links between link `k` and the stance link.
+    fn depth(&self, k: usize) -> usize {
+        let mut d = 0;
+        let mut j = self.parent_link[k];
+        while let Some(p) = j {
+            d += 1;
+            j = self.parent_link[p];
+        }
+        d
+    }
+
     /// `A` of phase `phase` (`phases.len()`: the map just after heel strike, knees locked).
     pub fn velocity_map(&self, phase: usize) -> &[f64] {
         &self.velocity_maps[phase]

@@ -12,7 +12,7 @@
 //!   [`forward_dynamics`] (ABA, ch. 7) and [`forward_dynamics_crba`] (CRBA + Cholesky),
 //!   [`constrained_dynamics`] (ch. 8, multipliers as contact forces), [`impulse_solve`]
 //!   (ch. 11, plastic impacts), energy and momentum (ch. 2).
-//! - Every algorithm is generic over the scalar ([`Real`](crate::real::Real)): on dual
+//! - Every algorithm is generic over the scalar ([`crate::real::Real`]): on dual
 //!   numbers it returns exact derivatives.
 //!
 //! # Example: a double pendulum
@@ -47,7 +47,7 @@
 //! the restriction there is one kernel, the planar results are the spatial ones (the
 //! out-of-plane terms are exact zeros), and the 3-D walker and the human need nothing new.
 //! The price is speed on planar trees (6-vectors where 3 would do; `benches/multibody.rs`
-//! measures it), which is why the pair-formula kernel of [`super::pairs`] stays as the fast
+//! measures it), which is why the pair-formula kernel (`mech/pairs.rs`) stays as the fast
 //! path for today's planar walkers, tested equal to this core.
 //!
 //! # Notation
