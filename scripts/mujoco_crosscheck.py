@@ -7,7 +7,7 @@ planar floating root as slide x, slide y and hinge z joints, every other joint a
 z), and compares MuJoCo's mass matrix (mj_fullM) and bias (qfrc_bias) with the core's.
 Exits non-zero if they differ by more than 1e-10 relative to the largest entry.
 
-    pip install mujoco==4.1.0
+    pip install mujoco==4.1.0   (mj_fullM(m, d, dst) as in MuJoCo 4)
     python3 scripts/mujoco_crosscheck.py
 """
 
@@ -76,7 +76,7 @@ def main():
     data.qvel[:] = tree["v"]
     mujoco.mj_forward(model, data)
     m_mj = np.zeros((nv, nv))
-    mujoco.mj_fullM(model, m_mj, data.qM)
+    mujoco.mj_fullM(model, data, m_mj)
     m_core = np.array(tree["mass_matrix"]).reshape(nv, nv)
     h_core = np.array(tree["bias"])
     dm = np.abs(m_mj - m_core).max() / (1.0 + np.abs(m_core).max())
