@@ -287,3 +287,21 @@ fn sagittal_moments_follow_nexus_plug_in_gait() {
         }
     }
 }
+
+#[test]
+fn an_unknown_marker_and_a_nan_only_marker_are_errors() {
+    use ambler::biomech::BiomechError;
+    let mut c = trial_file();
+    let e = c.point("LBIGTOE").unwrap_err();
+    assert!(matches!(e, BiomechError::UnknownMarker { .. }) && e.to_string().contains("LASIS"), "{e}");
+    let k = c.point_index("C7").unwrap();
+    let n = c.n_points();
+    for f in 0..c.n_frames {
+        c.points[f * n + k] = [f64::NAN; 3];
+    }
+    assert!(matches!(c.point("C7"), Err(BiomechError::EmptyChannel { .. })));
+    // A parameter section that points outside the file.
+    let mut bytes = std::fs::read(data("gaitalytics_treadmill_c3d/treadmill_events.c3d")).unwrap();
+    bytes[0] = 250;
+    assert!(C3d::parse(&bytes, "x.c3d").unwrap_err().to_string().contains("x.c3d"));
+}

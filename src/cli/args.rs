@@ -49,6 +49,8 @@ pub enum Command {
     /// Gaits over a grid of two parameters (McGeer 1990 Fig. 14): speed, period and start
     /// angle of each gait, and where the impulse is not physical.
     Contour(super::contour::ContourArgs),
+    /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
+    Gait(super::gait::GaitArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
     /// Step-to-step control of a gait by one input (any parameter, changed between steps):

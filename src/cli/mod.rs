@@ -7,6 +7,8 @@ mod bifurcation;
 mod contour;
 mod control;
 mod cycle;
+mod gait;
+mod gait_output;
 mod grid;
 mod models;
 mod output;
@@ -35,6 +37,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bifurcation(a) => bifurcation::run(&a),
         Command::Basin(a) => basin::run(&a),
         Command::Contour(a) => contour::run(&a),
+        Command::Gait(a) => gait::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

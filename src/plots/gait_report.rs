@@ -1,6 +1,6 @@
 //! The panels of a gait-lab report: a quantity against percent of the gait cycle, one colour
 //! per side, the mean as a solid line and mean +/- one standard deviation dashed, with each
-//! side's foot off (end of stance) marked.
+//! side's foot off (end of stance) marked by a dotted line.
 
 use crate::biomech::cycle_normalise::Band;
 use crate::viz::Figure;
@@ -22,7 +22,7 @@ pub fn side_colour(side: &str) -> usize {
 /// A panel: `title` with `y_label` (units included) against % gait cycle.
 pub fn cycle_panel(title: &str, y_label: &str, sides: &[SideBand]) -> Figure {
     let mut fig = Figure::new(title, "gait cycle [%]", y_label).x_range(0.0, 100.0).size(640, 420);
-    for s in sides {
+    for (k, s) in sides.iter().enumerate() {
         let c = side_colour(s.side);
         let b = s.band;
         let pts = |k: f64| {
@@ -33,7 +33,8 @@ pub fn cycle_panel(title: &str, y_label: &str, sides: &[SideBand]) -> Figure {
             fig = fig.dashed(format!("{} mean +/- sd", s.side), pts(1.0), c).dashed("", pts(-1.0), c);
         }
         if let Some(p) = s.stance_percent {
-            fig = fig.vline(p, format!("{} foot off", s.side));
+            // Both sides' foot offs are close: label the first only.
+            fig = fig.vline(p, if k == 0 { "foot off" } else { "" });
         }
     }
     fig
