@@ -144,7 +144,8 @@ pub struct AnimateArgs {
 
 #[derive(Args, Debug, Clone)]
 pub struct ReportArgs {
-    /// Model name (see `ambler models`); the simplest walker by default.
+    /// Model name (see `ambler models`), or a gait trial (FILE.c3d, GaitAnalysisToolKit .txt);
+    /// the simplest walker by default.
     #[arg(default_value = "simplest")]
     pub model: String,
     /// Set a parameter, `NAME=VALUE`. Repeatable.

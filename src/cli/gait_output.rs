@@ -337,7 +337,7 @@ pub fn events(e: &EventsArgs) -> Result<()> {
         println!("{side}: {} events from {src}", ev.len());
         for x in ev {
             match nearest(side, x.kind, x.time) {
-                Some(d) => println!("  {:>9.4} s  {:<12} file {:+.4} s", x.time, x.kind.label(), d),
+                Some(d) => println!("  {:>9.4} s  {:<12} file {:+.4} s", x.time, x.kind.label(), d + 0.0),
                 None => println!("  {:>9.4} s  {}", x.time, x.kind.label()),
             }
         }
@@ -403,4 +403,41 @@ pub fn export(e: &ExportArgs) -> Result<()> {
         println!("wrote {}", p.display());
     }
     Ok(())
+}
+
+/// The per-side summary as a table: header, then one row per side.
+pub fn summary_rows(a: &Analysis) -> (Vec<String>, Vec<Vec<String>>) {
+    let head = [
+        "side",
+        "events from",
+        "strides",
+        "stride [s]",
+        "stance [%]",
+        "peak knee flexion [deg]",
+        "peak ankle moment [N m/kg]",
+        "peak ankle power [W/kg]",
+    ];
+    let rows = a
+        .sides
+        .iter()
+        .map(|s| {
+            let b = bands(s);
+            let peak = |name: &str| {
+                b.iter().find(|x| x.0 == name).map_or("-".to_string(), |x| {
+                    format!("{:.3}", x.2.mean.iter().cloned().fold(f64::MIN, f64::max))
+                })
+            };
+            vec![
+                s.side.to_string(),
+                s.event_source.clone(),
+                s.strides().len().to_string(),
+                s.stride_time().map_or("-".into(), |(m, sd)| format!("{m:.3} +/- {sd:.3}")),
+                s.stance().map_or("-".into(), |(m, sd)| format!("{m:.1} +/- {sd:.1}")),
+                peak("knee_angle"),
+                peak("ankle_moment"),
+                peak("ankle_power"),
+            ]
+        })
+        .collect();
+    (head.iter().map(|s| s.to_string()).collect(), rows)
 }

@@ -9,6 +9,7 @@ mod control;
 mod cycle;
 mod gait;
 mod gait_output;
+mod gait_report;
 mod grid;
 mod models;
 mod output;

@@ -16,6 +16,9 @@ use ambler::with_walker;
 use anyhow::{Context, Result, bail};
 
 pub fn run(a: &ReportArgs) -> Result<()> {
+    if super::gait_report::is_gait_file(&a.model) {
+        return super::gait_report::run(a);
+    }
     if a.steps == 0 || a.steps > 200 {
         bail!("--steps {} is outside its valid range [1, 200]", a.steps);
     }

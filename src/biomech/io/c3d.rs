@@ -161,37 +161,39 @@ impl C3d {
         let mut points = Vec::with_capacity(n_frames * n_points);
         let mut residuals = Vec::with_capacity(n_frames * n_points);
         let mut analogs = Vec::with_capacity(n_frames * per_frame * n_analog);
-        let read = |at: usize| -> f64 {
-            if float { bytes.f32(at).unwrap_or(f32::NAN) as f64 } else { bytes.i16(at).unwrap_or(0) as f64 }
-        };
+        // One frame's words at a time (the bounds were checked above).
+        let mut words = vec![0.0_f64; frame_bytes / width];
+        let point_words = 4 * n_points;
         for f in 0..n_frames {
-            let mut at = start + f * frame_bytes;
-            for _ in 0..n_points {
-                let (x, y, z, w) = (read(at), read(at + width), read(at + 2 * width), read(at + 3 * width));
-                at += 4 * width;
+            let fb = &data[start + f * frame_bytes..start + (f + 1) * frame_bytes];
+            if float {
+                for (w, c) in words.iter_mut().zip(fb.chunks_exact(4)) {
+                    *w = proc.f32([c[0], c[1], c[2], c[3]]) as f64;
+                }
+            } else {
+                for (k, (w, c)) in words.iter_mut().zip(fb.chunks_exact(2)).enumerate() {
+                    let v = proc.i16([c[0], c[1]]);
+                    *w = if k >= point_words && unsigned_analog { v as u16 as f64 } else { v as f64 };
+                }
+            }
+            for p in words[..point_words].chunks_exact(4) {
                 // The fourth word: camera mask in the high byte, residual / |scale| in the low byte;
                 // negative for a point that was not reconstructed.
-                let word = if float { w as i32 } else { w as i16 as i32 };
+                let word = p[3] as i32;
                 if word < 0 {
                     points.push([f64::NAN; 3]);
                     residuals.push(-1.0);
                 } else {
                     let k = if float { 1.0 } else { abs_scale };
-                    points.push([x * k, y * k, z * k]);
+                    points.push([p[0] * k, p[1] * k, p[2] * k]);
                     residuals.push((word & 0xff) as f64 * abs_scale);
                 }
             }
-            for _ in 0..per_frame {
-                for c in 0..n_analog {
-                    let raw = if float {
-                        read(at)
-                    } else if unsigned_analog {
-                        bytes.u16(at).unwrap_or(0) as f64
-                    } else {
-                        read(at)
-                    };
-                    at += width;
-                    analogs.push((raw - a_offset[c]) * a_scale[c] * gen_scale);
+            if n_analog > 0 {
+                for sample in words[point_words..].chunks_exact(n_analog) {
+                    for (c, raw) in sample.iter().enumerate() {
+                        analogs.push((raw - a_offset[c]) * a_scale[c] * gen_scale);
+                    }
                 }
             }
         }
