@@ -49,6 +49,8 @@ pub enum Command {
     /// Gaits over a grid of two parameters (McGeer 1991 Fig. 14): speed, period and start
     /// angle of each gait, and where the impulse is not physical.
     Contour(super::contour::ContourArgs),
+    /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
+    Gait(super::gait::GaitArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
     /// Rough terrain by Monte Carlo: walkers from a gait until they fall; mean steps to
@@ -150,7 +152,8 @@ pub struct AnimateArgs {
 
 #[derive(Args, Debug, Clone)]
 pub struct ReportArgs {
-    /// Model name (see `ambler models`); the simplest walker by default.
+    /// Model name (see `ambler models`), or a gait trial (FILE.c3d, GaitAnalysisToolKit .txt);
+    /// the simplest walker by default.
     #[arg(default_value = "simplest")]
     pub model: String,
     /// Set a parameter, `NAME=VALUE`. Repeatable.

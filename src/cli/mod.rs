@@ -12,6 +12,9 @@ mod checkpoint;
 mod contour;
 mod control;
 mod cycle;
+mod gait;
+mod gait_output;
+mod gait_report;
 mod grid;
 mod metastable;
 mod models;
@@ -47,6 +50,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Passage(a) => passage::run(&a),
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),
+        Command::Gait(a) => gait::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,
