@@ -92,12 +92,31 @@ fn an_interrupted_basin_resumes_from_its_checkpoint() {
     let lines: Vec<&str> = ckpt.lines().collect();
     assert_eq!(lines.len(), 1 + 120);
     // An interruption: the header, half the cells, and a torn line. One finished cell is
-    // marked with an impossible step count, to show it is reused rather than recomputed.
+    // replaced by a record with an impossible step count and its checksum (FNV-1a of the
+    // run's fingerprint, a newline and `INDEX CELL`, as src/cli/checkpoint.rs documents), to
+    // show it is reused rather than recomputed.
+    let fingerprint = lines[0].strip_prefix("# ambler basin checkpoint v2 ").expect("v2 header");
+    let fnv = |text: &str| {
+        text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+    };
     let mut kept: Vec<String> = lines[..61].iter().map(|l| l.to_string()).collect();
     let (idx, _) = kept[1].split_once(' ').unwrap();
     let idx: usize = idx.parse().unwrap();
-    kept[1] = format!("{idx} {{\"outcome\":\"undecided\",\"steps\":999}}");
-    let text = format!("{}\n{}", kept.join("\n"), &lines[61][..lines[61].len() / 2]);
+    let cell = r#"{"outcome":"undecided","steps":999}"#;
+    let sum = fnv(&format!("{fingerprint}\n{idx} {cell}"));
+    kept[1] = format!("{idx} {sum:016x} {cell}");
+    let torn = &lines[61][..lines[61].len() / 2];
+    let text = format!("{}\n{torn}", kept.join("\n"));
+    // an edited record (the same cell without its checksum) is refused, naming the line
+    let edited = format!("{}\n", kept.join("\n")).replace(&format!("{sum:016x} "), "0000000000000000 ");
+    std::fs::write(dir.join("part.csv.checkpoint"), &edited).unwrap();
+    let mut a: Vec<&str> = common.to_vec();
+    a.extend(["--out", part.to_str().unwrap()]);
+    let o = ambler(&a);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("line 2 does not match its checksum"), "{e}");
+    assert_eq!(std::fs::read_to_string(dir.join("part.csv.checkpoint")).unwrap(), edited, "left alone");
     std::fs::write(dir.join("part.csv.checkpoint"), text).unwrap();
     let o = run(&part, &["--json"]);
     let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -115,7 +134,7 @@ fn an_interrupted_basin_resumes_from_its_checkpoint() {
         }
     }
     // A checkpoint of another run is refused, naming the file.
-    std::fs::write(dir.join("part.csv.checkpoint"), "# ambler basin checkpoint v1 {}\n").unwrap();
+    std::fs::write(dir.join("part.csv.checkpoint"), "# ambler basin checkpoint v2 {}\n").unwrap();
     let mut a: Vec<&str> = common.to_vec();
     a.extend(["--out", part.to_str().unwrap()]);
     let o = ambler(&a);

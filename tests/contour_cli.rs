@@ -74,7 +74,7 @@ fn contour_writes_csv_and_maps() {
     // the axes carry their units (the parameters' own, `ambler show simplest`)
     assert!(
         text.starts_with(
-            "pushoff [M sqrt(g l)],pushoff_angle [rad],gait,found,period,step_length,speed,theta"
+            "pushoff [M sqrt(g l)],pushoff_angle [rad],gait,found,period [sqrt(l/g)],step_length [l],speed [l/sqrt(l/g)],theta [rad]"
         ),
         "{}",
         text.lines().next().unwrap()

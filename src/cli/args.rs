@@ -66,7 +66,7 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         footholds: Option<PathBuf>,
         /// Number of steps (default 40 for --lqr, every foothold otherwise).
-        #[arg(long, allow_negative_numbers = true, value_parser = count_in(1, 100_000))]
+        #[arg(long, allow_negative_numbers = true, value_parser = count_in("--steps", 1, 100_000))]
         steps: Option<usize>,
         /// The gait to control (default: an unstable one for --lqr, a stable one otherwise).
         #[arg(long)]
@@ -98,7 +98,7 @@ pub struct RunArgs {
     #[command(flatten)]
     pub walker: WalkerArgs,
     /// Number of steps.
-    #[arg(long, default_value_t = 10, allow_negative_numbers = true, value_parser = count_in(1, 10_000_000))]
+    #[arg(long, default_value_t = 10, allow_negative_numbers = true, value_parser = count_in("--steps", 1, 10_000_000))]
     pub steps: usize,
     /// Start state: `cycle` (the stable gait, or the first), `cycle:NAME`, or
     /// `NAME=VALUE,...` giving every state variable just after heel strike.
@@ -152,7 +152,7 @@ pub struct ReportArgs {
     #[arg(long, default_value = "report")]
     pub out: PathBuf,
     /// Steps to simulate and animate.
-    #[arg(long, default_value_t = 6, allow_negative_numbers = true, value_parser = count_in(1, 200))]
+    #[arg(long, default_value_t = 6, allow_negative_numbers = true, value_parser = count_in("--steps", 1, 200))]
     pub steps: usize,
 }
 
@@ -176,19 +176,20 @@ pub struct WalkerArgs {
     /// Most integrator steps in one stride: a stride that needs more ends the run with a
     /// message saying so (the budget that makes every run end).
     #[arg(long, default_value_t = ambler::num::DEFAULT_MAX_STEPS, allow_negative_numbers = true,
-          value_parser = count_in(1, 100_000_000))]
+          value_parser = count_in("--max-steps", 1, 100_000_000))]
     pub max_steps: usize,
 }
 
 /// A count on the command line checked against its valid range `[lo, hi]`; negative values
 /// are parsed (not taken for a flag) so that the message names the value and the range.
 pub fn count_in(
+    flag: &'static str,
     lo: usize,
     hi: usize,
 ) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync + 'static {
     move |text: &str| match text.trim().parse::<i128>() {
         Ok(v) if (lo as i128..=hi as i128).contains(&v) => Ok(v as usize),
-        Ok(_) => Err(format!("{} is outside its valid range [{lo}, {hi}]", text.trim())),
-        Err(_) => Err(format!("'{text}' is not a whole number in the valid range [{lo}, {hi}]")),
+        Ok(_) => Err(format!("{flag} {} is outside its valid range [{lo}, {hi}]", text.trim())),
+        Err(_) => Err(format!("{flag} '{text}' is not a whole number in the valid range [{lo}, {hi}]")),
     }
 }

@@ -35,7 +35,7 @@ pub struct BasinArgs {
     pub grid: String,
     /// Most steps walked from each cell.
     #[arg(long, default_value_t = 50, allow_negative_numbers = true,
-          value_parser = super::args::count_in(1, 1_000_000))]
+          value_parser = super::args::count_in("--steps", 1, 1_000_000))]
     pub steps: usize,
     /// The other state variables, `NAME=VALUE,...` (default: the stable gait's, completed by
     /// the walker's impact relations).
