@@ -97,7 +97,8 @@ fn an_interrupted_basin_resumes_from_its_checkpoint() {
     // show it is reused rather than recomputed.
     let fingerprint = lines[0].strip_prefix("# ambler basin checkpoint v2 ").expect("v2 header");
     let fnv = |text: &str| {
-        text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+        text.bytes()
+            .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
     };
     let mut kept: Vec<String> = lines[..61].iter().map(|l| l.to_string()).collect();
     let (idx, _) = kept[1].split_once(' ').unwrap();

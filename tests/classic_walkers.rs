@@ -247,7 +247,13 @@ fn integrators_agree_on_the_fixed_point() {
     for (method, dt, tol) in
         [(Method::Dopri5, 0.0, 1e-10), (Method::Rk4, 1e-3, 1e-7), (Method::Euler, 1e-4, 3e-3)]
     {
-        let o = Options { method, dt: if dt > 0.0 { dt } else { 1e-3 }, ..Options::default() };
+        // Euler at 1e-4 takes about 39000 steps a stride: above the default cap
+        let o = Options {
+            method,
+            dt: if dt > 0.0 { dt } else { 1e-3 },
+            max_steps: 100_000,
+            ..Options::default()
+        };
         let mut map = StrideMap::new(&w, o);
         let fp = fixed_point(&mut map, &reference, &newton).unwrap();
         let err = (fp.state[0] - reference[0]).abs();

@@ -54,10 +54,11 @@ impl std::fmt::Display for Method {
     }
 }
 
-/// Default of [`Options::max_steps`]: a stride of the built-in walkers takes 10 to 400
-/// steps with the adaptive methods at their default tolerance and about 4000 with Euler at
-/// its default step, so this cap is only met by a run that would not end in reasonable time.
-pub const DEFAULT_MAX_STEPS: usize = 100_000;
+/// Default of [`Options::max_steps`]. The gaits of every built-in walker are found with a cap
+/// of 400 steps a stride (`ambler cycle MODEL --max-steps 400`), and Euler at its default step
+/// takes about 3900 for the simplest walker's stride, so this cap is met only by a run that
+/// would not end in reasonable time (or a fixed step far below the default: raise it then).
+pub const DEFAULT_MAX_STEPS: usize = 20_000;
 
 /// Integration options.
 #[derive(Clone, Copy, Debug)]
