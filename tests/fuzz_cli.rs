@@ -418,7 +418,7 @@ fn issue_12_fuzz_the_command_line() {
         picked
     };
     picked.dedup_by(|a, b| a.args == b.args && a.stdout == b.stdout && a.setup == b.setup);
-    let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fuzz_cli");
+    let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fuzz_cli-{}", std::process::id()));
     let tally = Mutex::new(Tally::default());
     let next = Mutex::new(0usize);
     let workers = std::thread::available_parallelism().map_or(2, |n| n.get()).min(4);
