@@ -8,7 +8,9 @@ use super::output::write_atomic;
 use super::passage::finite;
 use super::plot::write_figures;
 use super::progress::Progress;
-use super::terrain::{Checkpoint, TerrainArgs, base_state, checkpoint_path, parse_roughness, start_gait};
+use super::terrain::{
+    Checkpoint, TerrainArgs, base_state, checkpoint_path, parse_roughness, start_gait, the_gait,
+};
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{ChainSpec, Metastable, Roughness, Row, metastable, transition_rows};
 use ambler::num::Options;
@@ -261,7 +263,7 @@ pub fn print_result(m: &Metastable, gait: &str) {
         println!("  mean steps to failure  infinite: no grid point can fall");
     }
     let peak = m.distribution.iter().copied().fold(0.0, f64::max);
-    println!("  metastable distribution: peak {peak:.4} per grid point; iteration from the {gait} gait");
+    println!("  metastable distribution: peak {peak:.4} per grid point; iteration from {}", the_gait(gait));
     println!(
         "  off the grid per step   {:.2e}{}",
         m.off_grid,
@@ -271,7 +273,11 @@ pub fn print_result(m: &Metastable, gait: &str) {
         println!("  warning: the distribution had not settled after {} iterations", m.iterations);
     }
     for (c, q) in &m.causes {
-        println!("  falls {:>6.2}%: {c}", 100.0 * q);
+        if *q >= 5e-5 {
+            println!("  falls {:>6.2}%: {c}", 100.0 * q);
+        } else {
+            println!("  falls  <0.01%: {c}");
+        }
     }
 }
 

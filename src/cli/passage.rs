@@ -4,7 +4,9 @@
 use super::output::write_atomic;
 use super::plot::write_figures;
 use super::progress::Progress;
-use super::terrain::{Checkpoint, TerrainArgs, checkpoint_path, parse_roughness, share, start_gait};
+use super::terrain::{
+    Checkpoint, TerrainArgs, checkpoint_path, parse_roughness, share, start_gait, the_gait,
+};
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{Passage, PassageSpec, PassageStats, Terrain, first_passage, histogram};
 use ambler::plots::survival_figure;
@@ -186,7 +188,7 @@ fn compute<const N: usize, W: Walker<N>>(
         spec.terrain.seed
     );
     let start: Vec<String> = names.iter().zip(spec.start).map(|(n, v)| format!("{n} = {v:.10}")).collect();
-    println!("  from the {gait} gait: {}", start.join(", "));
+    println!("  from {}: {}", the_gait(gait), start.join(", "));
     println!(
         "  walkers        {} ({} still walking after {} steps){}",
         stats.walkers,

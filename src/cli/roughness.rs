@@ -7,7 +7,7 @@ use super::output::write_atomic;
 use super::passage::finite;
 use super::plot::write_figures;
 use super::progress::Progress;
-use super::terrain::{Checkpoint, TerrainArgs, checkpoint_path, parse_roughness, start_gait};
+use super::terrain::{Checkpoint, TerrainArgs, checkpoint_path, parse_roughness, start_gait, the_gait};
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{PassageSpec, PassageStats, Roughness, Terrain, first_passage, transition_rows};
 use ambler::num::Options;
@@ -272,9 +272,9 @@ fn compute<const N: usize, W: Walker<N>>(
         Roughness::Samples(_) => "measured samples, scaled",
     };
     println!(
-        "{}: mean steps to failure against terrain roughness ({kind}), from the {} gait",
+        "{}: mean steps to failure against terrain roughness ({kind}), from {}",
         w.name(),
-        gait.name
+        the_gait(&gait.name)
     );
     let mut header = String::from("  sd [rad]   ");
     if chain {

@@ -172,3 +172,8 @@ impl Checkpoint {
 pub fn share(part: f64, whole: f64) -> String {
     format!("{:6.2}%", 100.0 * part / whole.max(f64::MIN_POSITIVE))
 }
+
+/// `the NAME gait`, or `the gait` for a walker whose one gait is called `gait`.
+pub fn the_gait(name: &str) -> String {
+    if name == "gait" { "the gait".into() } else { format!("the {name} gait") }
+}
