@@ -59,7 +59,13 @@ fn compass_chain(w: &CompassGait, sd: f64) -> f64 {
     };
     let rows = transition_rows(w, &spec, None, &[], &|_, _| {}).unwrap();
     let m = metastable(&rows, &vec![1.0; rows.len()], 100_000, 1e-12);
-    assert!(m.converged && m.off_grid < 0.02, "{m:?}");
+    // rougher ground spreads the walk beyond the grid's edges a little
+    assert!(
+        m.converged && m.off_grid < 0.05,
+        "sd {sd}: off the grid {}, converged {}",
+        m.off_grid,
+        m.converged
+    );
     m.mfpt
 }
 

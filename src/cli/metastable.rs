@@ -26,12 +26,13 @@ use std::path::PathBuf;
 /// The chain's options shared with `ambler roughness`.
 #[derive(Args, Debug, Clone)]
 pub struct ChainArgs {
-    /// Horizontal axis of the grid: a state variable and its range, `NAME:LO:HI`.
+    /// Horizontal axis of the grid: a state variable and its range, `NAME:LO:HI` (needed by
+    /// the chain).
     #[arg(long, allow_hyphen_values = true)]
-    pub x: String,
-    /// Vertical axis, `NAME:LO:HI`.
+    pub x: Option<String>,
+    /// Vertical axis, `NAME:LO:HI` (needed by the chain).
     #[arg(long, allow_hyphen_values = true)]
-    pub y: String,
+    pub y: Option<String>,
     /// Grid points along x and y, `NxM`.
     #[arg(long, default_value = "50x50")]
     pub grid: String,
@@ -117,8 +118,13 @@ pub fn prepare<const N: usize, W: Walker<N>>(
     if c.bisections > 60 {
         bail!("--bisections {} is outside its valid range [0, 60]", c.bisections);
     }
-    let x = parse_axis(w, "x", &c.x, nx)?;
-    let y = parse_axis(w, "y", &c.y, ny)?;
+    let (Some(xt), Some(yt)) = (&c.x, &c.y) else {
+        bail!(
+            "the Markov chain needs its grid: give --x NAME:LO:HI and --y NAME:LO:HI (for example --x theta:0.2:0.6 --y theta_dot:-0.8:-0.2)"
+        );
+    };
+    let x = parse_axis(w, "x", xt, nx)?;
+    let y = parse_axis(w, "y", yt, ny)?;
     if x.index == y.index {
         bail!("--x and --y are both '{}': choose two different state variables", w.state_names()[x.index]);
     }

@@ -132,13 +132,14 @@ fn compute<const N: usize, W: Walker<N>>(
     integrator: Options,
 ) -> Result<()> {
     // the grid is checked once, before any work
-    let first = prepare(w, &a.chain, shape.with_sd(sds[0]), integrator)?;
+    let first =
+        if chain { Some(prepare(w, &a.chain, shape.with_sd(sds[0]), integrator)?.spec) } else { None };
     let gait = start_gait(w, integrator, a.chain.gait.as_deref())?;
     let print = json!({
         "model": w.name(), "parameters": super::cycle::parameters_json(w), "terrain": a.terrain.terrain,
         "seed": a.terrain.seed, "sd": sds, "chain": chain, "mc": mc,
-        "x": first.spec.x, "y": first.spec.y, "base": first.spec.base.to_vec(), "samples": first.spec.samples,
-        "span": first.spec.span, "bisections": first.spec.bisections,
+        "grid": first.map(|s| json!({"x": s.x, "y": s.y, "base": s.base.to_vec(), "samples": s.samples,
+            "span": s.span, "bisections": s.bisections})),
         "walkers": a.walkers, "rel_tol": a.rel_tol, "max_steps": a.max_steps,
         "integrator": [integrator.method.name().to_string(), integrator.rtol.to_string(), integrator.dt.to_string()],
     })
