@@ -7,7 +7,7 @@ use super::output::write_atomic;
 use super::passage::finite;
 use super::plot::write_figures;
 use super::progress::Progress;
-use super::terrain::{Checkpoint, TerrainArgs, checkpoint_path, parse_roughness, start_gait};
+use super::terrain::{Checkpoint, TerrainArgs, checkpoint_path, parse_roughness, start_gait, the_gait};
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{PassageSpec, PassageStats, Roughness, Terrain, first_passage, transition_rows};
 use ambler::num::Options;
@@ -132,13 +132,14 @@ fn compute<const N: usize, W: Walker<N>>(
     integrator: Options,
 ) -> Result<()> {
     // the grid is checked once, before any work
-    let first = prepare(w, &a.chain, shape.with_sd(sds[0]), integrator)?;
+    let first =
+        if chain { Some(prepare(w, &a.chain, shape.with_sd(sds[0]), integrator)?.spec) } else { None };
     let gait = start_gait(w, integrator, a.chain.gait.as_deref())?;
     let print = json!({
         "model": w.name(), "parameters": super::cycle::parameters_json(w), "terrain": a.terrain.terrain,
         "seed": a.terrain.seed, "sd": sds, "chain": chain, "mc": mc,
-        "x": first.spec.x, "y": first.spec.y, "base": first.spec.base.to_vec(), "samples": first.spec.samples,
-        "span": first.spec.span, "bisections": first.spec.bisections,
+        "grid": first.map(|s| json!({"x": s.x, "y": s.y, "base": s.base.to_vec(), "samples": s.samples,
+            "span": s.span, "bisections": s.bisections})),
         "walkers": a.walkers, "rel_tol": a.rel_tol, "max_steps": a.max_steps,
         "integrator": [integrator.method.name().to_string(), integrator.rtol.to_string(), integrator.dt.to_string()],
     })
@@ -272,9 +273,9 @@ fn compute<const N: usize, W: Walker<N>>(
         Roughness::Samples(_) => "measured samples, scaled",
     };
     println!(
-        "{}: mean steps to failure against terrain roughness ({kind}), from the {} gait",
+        "{}: mean steps to failure against terrain roughness ({kind}), from {}",
         w.name(),
-        gait.name
+        the_gait(&gait.name)
     );
     let mut header = String::from("  sd [rad]   ");
     if chain {
