@@ -21,7 +21,9 @@ fn passive_walkers_print_no_push_off_lines() {
         // the parameter line names the push-off parameters; no line reports a push-off
         let lines: Vec<&str> = s.lines().skip(1).collect();
         assert!(
-            !lines.iter().any(|l| l.contains("push-off") || l.contains("pushoff_") || l.contains("compression margin")),
+            !lines.iter().any(|l| l.contains("push-off")
+                || l.contains("pushoff_")
+                || l.contains("compression margin")),
             "{model}:\n{s}"
         );
     }

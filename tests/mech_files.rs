@@ -81,7 +81,7 @@ fn malformed_files_name_the_line_and_field() {
     let bad = good.replacen("value = 0.5", "value = \"half\"", 1);
     let (line, _, msg) = error_of(&bad);
     assert_eq!(line, line_of(&bad, "\"half\""));
-    assert!(msg.contains("invalid type") || msg.contains("expected"), "{msg}");
+    assert!(msg.contains("not a number"), "{msg}");
     // an unknown parameter in an expression
     let bad = good.replace("mass = \"m\"", "mass = \"m2\"");
     let (line, field, msg) = error_of(&bad);

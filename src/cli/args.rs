@@ -172,8 +172,8 @@ pub struct WalkerArgs {
     #[arg(long)]
     pub dt: Option<f64>,
     /// Relative and absolute tolerance for dopri5 and dop853, in [1e-14, 1e-2]
-    /// [default: 1e-10; the absolute tolerance is scaled down for a walker whose state is
-    /// smaller than 1e-3 at its gaits].
+    /// [default: 1e-10; for a stride whose start state has a component below 1e-3 the absolute
+    /// tolerance is scaled down with it].
     #[arg(long)]
     pub tol: Option<f64>,
 }

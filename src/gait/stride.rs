@@ -31,40 +31,42 @@ impl fmt::Display for StrideFailure {
     }
 }
 
-/// The stride function of a walker, with its integrators allocated once.
+/// The state magnitude an absolute tolerance is written for: a start state with a smaller
+/// non-zero component tightens the absolute tolerance.
+const STATE_SCALE: f64 = 1e-3;
+
+/// The factor on the absolute tolerance for a stride from `x`: `s / 0.001`, rounded down to a
+/// power of ten, when the smallest non-zero component `s` of `x` is below 0.001 (at most a
+/// factor 1e-6). On a slope of 1e-6 the simplest walker's `phi_dot` is 2e-6 at heel strike, and
+/// an absolute tolerance of 1e-10 would leave its long gait's `theta*` wrong by 3e-6 relative.
+/// It depends on the state alone, so the same stride is integrated the same way whatever the
+/// walker's parameters; in powers of ten, so it changes only rarely along a Newton iteration.
+pub fn atol_factor(x: &[f64]) -> f64 {
+    let smallest =
+        x.iter().map(|v| v.abs()).filter(|v| *v > 0.0 && v.is_finite()).fold(f64::INFINITY, f64::min);
+    if smallest >= STATE_SCALE {
+        return 1.0;
+    }
+    10f64.powf((smallest / STATE_SCALE).log10().floor()).max(1e-6)
+}
+
+/// The stride function of a walker, with its integrators allocated once (again only when the
+/// start state's scale asks for another absolute tolerance, [`atol_factor`]).
 pub struct StrideMap<'a, W, const N: usize> {
     pub walker: &'a W,
+    options: Options,
+    factor: f64,
     plain: Integrator,
     with_sens: Integrator,
     time_limit: f64,
 }
 
-/// The state magnitude an absolute tolerance is written for: a component smaller than this at
-/// the walker's gait guesses tightens the absolute tolerance in proportion.
-const STATE_SCALE: f64 = 1e-3;
-
-/// `options` with the absolute tolerance scaled to the walker's state: `atol * s / 0.001` when
-/// the smallest non-zero component `s` of its gait guesses is below 0.001. On a slope of 1e-6 the
-/// simplest walker's `phi_dot` is 2e-6 at heel strike, and an absolute tolerance of 1e-10 would
-/// leave its long gait's `theta*` wrong by 3e-6 relative.
-pub fn scaled_to_state<W: Walker<N>, const N: usize>(walker: &W, options: Options) -> Options {
-    let smallest = walker
-        .gait_seeds()
-        .iter()
-        .flat_map(|x| x.iter().map(|v| v.abs()))
-        .filter(|v| *v > 0.0 && v.is_finite())
-        .fold(f64::INFINITY, f64::min);
-    let factor = (smallest / STATE_SCALE).clamp(1e-6, 1.0);
-    Options { atol: options.atol * factor, ..options }
-}
-
 impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
-    /// The stride map with `options`, its absolute tolerance scaled to the walker's state
-    /// ([`scaled_to_state`]).
     pub fn new(walker: &'a W, options: Options) -> Self {
-        let options = scaled_to_state(walker, options);
         StrideMap {
             walker,
+            options,
+            factor: 1.0,
             plain: Integrator::new(options, N),
             with_sens: Integrator::new(options, N + N * N),
             time_limit: walker.step_time_limit(),
@@ -82,6 +84,13 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
     }
 
     fn run(&mut self, x: &[f64; N], sensitivities: bool) -> Result<Stride<N>, StrideFailure> {
+        let factor = atol_factor(x);
+        if factor != self.factor {
+            let scaled = Options { atol: self.options.atol * factor, ..self.options };
+            self.plain = Integrator::new(scaled, N);
+            self.with_sens = Integrator::new(scaled, N + N * N);
+            self.factor = factor;
+        }
         let opts = StepOptions { time_limit: self.time_limit, sample_dt: None, sensitivities };
         let integ = if sensitivities { &mut self.with_sens } else { &mut self.plain };
         let res = run_step(self.walker, integ, x, &opts);
