@@ -51,7 +51,11 @@ fn bench(c: &mut Criterion) {
         start: gait.fixed_point.state,
         terrain: Terrain { roughness: Roughness::Normal { sd: 0.004 }, seed: 1 },
         walkers: 1500,
-        ..mc
+        max_steps: mc.max_steps,
+        batch: mc.batch,
+        rel_tol: mc.rel_tol,
+        min_falls: mc.min_falls,
+        integrator: mc.integrator,
     };
     let steps = PassageStats::of(&first_passage(&compass, &mc, None, &[], &|_, _| {}).unwrap()).steps;
     g.bench_function(format!("compass Monte Carlo, {steps} steps"), |b| {
