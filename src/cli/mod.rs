@@ -57,7 +57,7 @@ pub fn integrator_options(w: &WalkerArgs) -> Result<Options> {
     let mut o = Options { method, max_steps: w.max_steps, ..Options::default() };
     if let Some(dt) = w.dt {
         if !(dt.is_finite() && dt > 0.0 && dt <= 1.0) {
-            bail!("--dt {dt} is outside its valid range (0, 1]");
+            bail!("--dt {} is outside its valid range (0, 1]", ambler::io::shortest(dt));
         }
         if method.is_adaptive() {
             bail!("--dt sets the fixed step of euler and rk4; {} is adaptive: use --tol", method.name());
@@ -66,7 +66,7 @@ pub fn integrator_options(w: &WalkerArgs) -> Result<Options> {
     }
     if let Some(tol) = w.tol {
         if !(tol.is_finite() && (1e-14..=1e-2).contains(&tol)) {
-            bail!("--tol {tol} is outside its valid range [1e-14, 1e-2]");
+            bail!("--tol {} is outside its valid range [1e-14, 1e-2]", ambler::io::shortest(tol));
         }
         if !method.is_adaptive() {
             bail!(
