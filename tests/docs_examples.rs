@@ -47,7 +47,7 @@ fn scratch(ex: &Example) -> PathBuf {
         .join(format!("{name}-{}", ex.line()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("out")).expect("scratch folder");
-    for shared in ["models", "docs"] {
+    for shared in ["models", "docs", "data"] {
         link(&repo().join(shared), &dir.join(shared));
     }
     dir

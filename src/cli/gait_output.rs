@@ -155,19 +155,19 @@ pub fn inverse(a: &Analysis, args: &InverseArgs) -> Result<()> {
         }
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&summary_json(a))?);
+        outln!("{}", serde_json::to_string_pretty(&summary_json(a))?);
         return Ok(());
     }
     print!("{}", header(a));
     for s in &a.sides {
-        println!("{}", side_line(s));
+        outln!("{}", side_line(s));
         print_peaks(s);
     }
     if let Some(p) = &args.out {
-        println!("results: {} ({} samples, {} columns)", p.display(), table.n_rows(), table.names.len());
+        outln!("results: {} ({} samples, {} columns)", p.display(), table.n_rows(), table.names.len());
     }
     for p in written.iter().filter(|p| p.extension().is_some_and(|e| e == "svg")) {
-        println!("plot: {}", p.display());
+        outln!("plot: {}", p.display());
     }
     Ok(())
 }
@@ -177,11 +177,11 @@ fn print_peaks(s: &SideData) {
     if b.is_empty() {
         return;
     }
-    println!("  mean cycle            min        max   unit");
+    outln!("  mean cycle            min        max   unit");
     for (n, u, band) in &b {
         let lo = band.mean.iter().cloned().fold(f64::MAX, f64::min);
         let hi = band.mean.iter().cloned().fold(f64::MIN, f64::max);
-        println!("  {n:<14} {lo:>10.3} {hi:>10.3}   {u}");
+        outln!("  {n:<14} {lo:>10.3} {hi:>10.3}   {u}");
     }
 }
 
@@ -255,16 +255,16 @@ pub fn cycle(a: &Analysis, args: &InverseArgs) -> Result<()> {
         write_atomic(p, t.to_csv().as_bytes())?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&summary_json(a))?);
+        outln!("{}", serde_json::to_string_pretty(&summary_json(a))?);
         return Ok(());
     }
     print!("{}", header(a));
     for s in &a.sides {
-        println!("{}", side_line(s));
+        outln!("{}", side_line(s));
         print_peaks(s);
     }
     if let Some(p) = &args.out {
-        println!(
+        outln!(
             "cycles: {} (101 rows, mean and sd of {} quantities per side)",
             p.display(),
             (t.names.len() - 1) / 2 / a.sides.len()
@@ -326,24 +326,24 @@ pub fn events(e: &EventsArgs) -> Result<()> {
                 })
             })
             .collect();
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&json!({"file": file, "sides": v, "file_events": theirs.len()}))?
         );
         return Ok(());
     }
-    println!("{file}");
+    outln!("{file}");
     for (side, src, ev) in &found {
-        println!("{side}: {} events from {src}", ev.len());
+        outln!("{side}: {} events from {src}", ev.len());
         for x in ev {
             match nearest(side, x.kind, x.time) {
-                Some(d) => println!("  {:>9.4} s  {:<12} file {:+.4} s", x.time, x.kind.label(), d + 0.0),
-                None => println!("  {:>9.4} s  {}", x.time, x.kind.label()),
+                Some(d) => outln!("  {:>9.4} s  {:<12} file {:+.4} s", x.time, x.kind.label(), d + 0.0),
+                None => outln!("  {:>9.4} s  {}", x.time, x.kind.label()),
             }
         }
     }
     if !theirs.is_empty() {
-        println!("(file: the nearest event of the file's EVENT group, minus ours)");
+        outln!("(file: the nearest event of the file's EVENT group, minus ours)");
     }
     Ok(())
 }
@@ -400,7 +400,7 @@ pub fn export(e: &ExportArgs) -> Result<()> {
     }
     for (p, text) in &outputs {
         write_atomic(p, text.as_bytes())?;
-        println!("wrote {}", p.display());
+        outln!("wrote {}", p.display());
     }
     Ok(())
 }

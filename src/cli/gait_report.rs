@@ -56,6 +56,6 @@ pub fn run(a: &ReportArgs) -> Result<()> {
         .with_context(|| format!("cannot create the folder {}", a.out.display()))?;
     let path = a.out.join("index.html");
     report.save(&path)?;
-    println!("report: {}", path.display());
+    outln!("report: {}", path.display());
     Ok(())
 }

@@ -235,10 +235,10 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, p: &Prepared<N>, a: &MetastableA
         None => Vec::new(),
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", serde_json::to_string_pretty(&summary)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "{}: Markov chain on terrain {} over {xn} in [{}, {}] x {yn} in [{}, {}], {}x{} points, {} terrain bins each",
         w.name(),
         spec.roughness.describe(),
@@ -252,37 +252,37 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, p: &Prepared<N>, a: &MetastableA
     );
     print_result(&m, &p.gait_name);
     if resumed > 0 {
-        println!("  {resumed} rows from the checkpoint");
+        outln!("  {resumed} rows from the checkpoint");
     }
     for f in written {
-        println!("plot: {}", f.display());
+        outln!("plot: {}", f.display());
     }
     Ok(())
 }
 
 /// The text summary of a solved chain.
 pub fn print_result(m: &Metastable, gait: &str) {
-    println!("  second eigenvalue      {:.10}", m.eigenvalue);
+    outln!("  second eigenvalue      {:.10}", m.eigenvalue);
     if m.mfpt.is_finite() {
-        println!("  mean steps to failure  {:.2} (1 / (1 - lambda_2))", m.mfpt);
+        outln!("  mean steps to failure  {:.2} (1 / (1 - lambda_2))", m.mfpt);
     } else {
-        println!("  mean steps to failure  infinite: no grid point can fall");
+        outln!("  mean steps to failure  infinite: no grid point can fall");
     }
     let peak = m.distribution.iter().copied().fold(0.0, f64::max);
-    println!("  metastable distribution: peak {peak:.4} per grid point; iteration from {}", the_gait(gait));
-    println!(
+    outln!("  metastable distribution: peak {peak:.4} per grid point; iteration from {}", the_gait(gait));
+    outln!(
         "  off the grid per step   {:.2e}{}",
         m.off_grid,
         if m.off_grid > 1e-3 { " (widen the grid: states beyond it are moved to its edge)" } else { "" }
     );
     if !m.converged {
-        println!("  warning: the distribution had not settled after {} iterations", m.iterations);
+        outln!("  warning: the distribution had not settled after {} iterations", m.iterations);
     }
     for (c, q) in &m.causes {
         if *q >= 5e-5 {
-            println!("  falls {:>6.2}%: {c}", 100.0 * q);
+            outln!("  falls {:>6.2}%: {c}", 100.0 * q);
         } else {
-            println!("  falls  <0.01%: {c}");
+            outln!("  falls  <0.01%: {c}");
         }
     }
 }

@@ -43,9 +43,9 @@ pub fn show(name: &str) -> Result<()> {
     let walker = super::build_walker(name, &[])?;
     ambler::with_walker!(&walker, w => {
         let (names, units) = (ambler::walkers::Walker::state_names(w), ambler::walkers::Walker::state_units(w));
-        println!("\nstate (just after heel strike; --from, --perturb and --x/--y take these names):");
+        outln!("\nstate (just after heel strike; --from, --perturb and --x/--y take these names):");
         for (n, u) in names.iter().zip(units) {
-            println!("  {n:<14} {u}");
+            outln!("  {n:<14} {u}");
         }
     });
     Ok(())

@@ -35,8 +35,8 @@ pub struct PassageArgs {
     #[arg(long, default_value_t = 200)]
     pub batch: usize,
     /// A walker still walking after this many steps is counted as censored.
-    #[arg(long, default_value_t = 100_000)]
-    pub max_steps: usize,
+    #[arg(long = "censor-after", default_value_t = 100_000)]
+    pub censor_after: usize,
     /// Stop after the first batch whose 95% interval is within this fraction of the mean
     /// (0: walk every walker).
     #[arg(long, default_value_t = 0.05)]
@@ -74,8 +74,8 @@ pub fn run(a: &PassageArgs) -> Result<()> {
     if !(1..=1_000_000).contains(&a.batch) {
         bail!("--batch {} is outside its valid range [1, 1000000]", a.batch);
     }
-    if !(1..=100_000_000).contains(&a.max_steps) {
-        bail!("--max-steps {} is outside its valid range [1, 100000000]", a.max_steps);
+    if !(1..=100_000_000).contains(&a.censor_after) {
+        bail!("--censor-after {} is outside its valid range [1, 100000000]", a.censor_after);
     }
     if !(a.rel_tol.is_finite() && (0.0..1.0).contains(&a.rel_tol)) {
         bail!("--rel-tol {} is outside its valid range [0, 1)", a.rel_tol);
@@ -89,7 +89,7 @@ pub fn run(a: &PassageArgs) -> Result<()> {
         let spec = PassageSpec {
             start: gait.fixed_point.state,
             terrain: Terrain { roughness: roughness.clone(), seed: a.terrain.seed },
-            max_steps: a.max_steps,
+            max_steps: a.censor_after,
             walkers: a.walkers,
             batch: a.batch,
             rel_tol: a.rel_tol,
@@ -178,38 +178,40 @@ fn compute<const N: usize, W: Walker<N>>(
         None => Vec::new(),
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", serde_json::to_string_pretty(&summary)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "{}: first passage by Monte Carlo on terrain {} (seed {})",
         w.name(),
         spec.terrain.roughness.describe(),
         spec.terrain.seed
     );
     let start: Vec<String> = names.iter().zip(spec.start).map(|(n, v)| format!("{n} = {v:.10}")).collect();
-    println!("  from {}: {}", the_gait(gait), start.join(", "));
-    println!(
+    outln!("  from {}: {}", the_gait(gait), start.join(", "));
+    outln!(
         "  walkers        {} ({} still walking after {} steps){}",
         stats.walkers,
         stats.censored,
         spec.max_steps,
         if resumed > 0 { format!(", {resumed} from the checkpoint") } else { String::new() }
     );
-    println!("  steps walked   {}", stats.steps);
+    outln!("  steps walked   {}", stats.steps);
     if stats.falls == 0 {
-        println!("  mean steps to failure: none fell; more than {} steps", stats.steps);
+        outln!("  mean steps to failure: none fell; more than {} steps", stats.steps);
     } else {
-        println!(
+        outln!(
             "  mean steps to failure  {:.2} (95% interval {:.2} to {:.2})",
-            stats.mean, stats.ci_low, stats.ci_high
+            stats.mean,
+            stats.ci_low,
+            stats.ci_high
         );
     }
     for (cause, n) in &stats.causes {
-        println!("  {n:>8} fell ({}): {cause}", share(*n as f64, stats.walkers as f64));
+        outln!("  {n:>8} fell ({}): {cause}", share(*n as f64, stats.walkers as f64));
     }
     for p in written {
-        println!("plot: {}", p.display());
+        outln!("plot: {}", p.display());
     }
     Ok(())
 }

@@ -46,8 +46,8 @@ pub struct RoughnessArgs {
     #[arg(long, default_value_t = 0.05)]
     pub rel_tol: f64,
     /// Monte Carlo: a walker still walking after this many steps is censored.
-    #[arg(long, default_value_t = 100_000)]
-    pub max_steps: usize,
+    #[arg(long = "censor-after", default_value_t = 100_000)]
+    pub censor_after: usize,
     /// Write the curve (CSV) here; each finished roughness is kept in `FILE.checkpoint`.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -114,8 +114,8 @@ pub fn run(a: &RoughnessArgs) -> Result<()> {
     if !(a.rel_tol.is_finite() && (0.0..1.0).contains(&a.rel_tol)) {
         bail!("--rel-tol {} is outside its valid range [0, 1)", a.rel_tol);
     }
-    if !(1..=100_000_000).contains(&a.max_steps) {
-        bail!("--max-steps {} is outside its valid range [1, 100000000]", a.max_steps);
+    if !(1..=100_000_000).contains(&a.censor_after) {
+        bail!("--censor-after {} is outside its valid range [1, 100000000]", a.censor_after);
     }
     let shape = parse_roughness(&a.terrain.terrain)?;
     let walker = build(&a.walker.model, &a.walker.set)?;
@@ -140,7 +140,7 @@ fn compute<const N: usize, W: Walker<N>>(
         "seed": a.terrain.seed, "sd": sds, "chain": chain, "mc": mc,
         "grid": first.map(|s| json!({"x": s.x, "y": s.y, "base": s.base.to_vec(), "samples": s.samples,
             "span": s.span, "bisections": s.bisections})),
-        "walkers": a.walkers, "rel_tol": a.rel_tol, "max_steps": a.max_steps,
+        "walkers": a.walkers, "rel_tol": a.rel_tol, "max_steps": a.censor_after,
         "integrator": [integrator.method.name().to_string(), integrator.rtol.to_string(), integrator.dt.to_string()],
     })
     .to_string();
@@ -182,7 +182,7 @@ fn compute<const N: usize, W: Walker<N>>(
             let spec = PassageSpec {
                 start: gait.fixed_point.state,
                 terrain: Terrain { roughness, seed: a.terrain.seed },
-                max_steps: a.max_steps,
+                max_steps: a.censor_after,
                 walkers: a.walkers,
                 batch: 200,
                 rel_tol: a.rel_tol,
@@ -264,7 +264,7 @@ fn compute<const N: usize, W: Walker<N>>(
                 "monte_carlo": p.mc_mean.map(|m| json!({"mean_steps_to_failure": finite(m), "ci95": [p.mc_low.map(finite), p.mc_high.map(finite)], "walkers": p.mc_walkers, "censored": p.mc_censored})),
             })).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string_pretty(&j)?);
+        outln!("{}", serde_json::to_string_pretty(&j)?);
         return Ok(());
     }
     let kind = match shape {
@@ -272,7 +272,7 @@ fn compute<const N: usize, W: Walker<N>>(
         Roughness::Uniform { .. } => "uniform",
         Roughness::Samples(_) => "measured samples, scaled",
     };
-    println!(
+    outln!(
         "{}: mean steps to failure against terrain roughness ({kind}), from {}",
         w.name(),
         the_gait(&gait.name)
@@ -284,7 +284,7 @@ fn compute<const N: usize, W: Walker<N>>(
     if mc {
         header.push_str("    Monte Carlo (95% interval)");
     }
-    println!("{header}");
+    outln!("{header}");
     let fmt = |v: f64| if v.is_finite() { format!("{v:.2}") } else { "inf".into() };
     for p in &points {
         let mut line = format!("  {:<10.5}", p.sd);
@@ -294,10 +294,10 @@ fn compute<const N: usize, W: Walker<N>>(
         if let (Some(m), Some(lo), Some(hi)) = (p.mc_mean, p.mc_low, p.mc_high) {
             let _ = write!(line, "    {:>10} ({} to {})", fmt(m), fmt(lo), fmt(hi));
         }
-        println!("{line}");
+        outln!("{line}");
     }
     for f in written {
-        println!("plot: {}", f.display());
+        outln!("plot: {}", f.display());
     }
     Ok(())
 }

@@ -43,15 +43,20 @@ impl fmt::Display for StrideFailure {
 /// non-zero component tightens the absolute tolerance.
 const STATE_SCALE: f64 = 1e-3;
 
+/// Components below this are taken for zeros (a fixed point at the origin, a state that has
+/// settled to round-off), not for a small scale: they leave the absolute tolerance alone,
+/// which is already tightened at most a factor 1e-6.
+const NEGLIGIBLE: f64 = 1e-9;
+
 /// The factor on the absolute tolerance for a stride from `x`: `s / 0.001`, rounded down to a
-/// power of ten, when the smallest non-zero component `s` of `x` is below 0.001 (at most a
+/// power of ten, when the smallest non-negligible component `s` of `x` is below 0.001 (at most a
 /// factor 1e-6). On a slope of 1e-6 the simplest walker's `phi_dot` is 2e-6 at heel strike, and
 /// an absolute tolerance of 1e-10 would leave its long gait's `theta*` wrong by 3e-6 relative.
 /// It depends on the state alone, so the same stride is integrated the same way whatever the
 /// walker's parameters; in powers of ten, so it changes only rarely along a Newton iteration.
 pub fn atol_factor(x: &[f64]) -> f64 {
     let smallest =
-        x.iter().map(|v| v.abs()).filter(|v| *v > 0.0 && v.is_finite()).fold(f64::INFINITY, f64::min);
+        x.iter().map(|v| v.abs()).filter(|v| *v > NEGLIGIBLE && v.is_finite()).fold(f64::INFINITY, f64::min);
     if smallest >= STATE_SCALE {
         return 1.0;
     }

@@ -43,6 +43,7 @@ use super::params::{ParamKind, ParamSpec, Params};
 use super::walker::{Joint, SI, Units, Walker};
 use crate::error::{AmblerError, Result};
 use crate::hybrid::{Guard, GuardEffect, HybridModel};
+use crate::io::shortest;
 use crate::num::Direction;
 use crate::real::{Real, c};
 
@@ -211,16 +212,25 @@ impl CompassGait {
             let s = l / (a + b);
             if s != 1.0 {
                 params.derived.push(format!(
-                    "l = {l} m: a and b scaled in proportion, from {a} and {b} to {} and {} m (l = a + b)",
-                    a * s,
-                    b * s
+                    "l = {} m: a and b scaled in proportion, from {} and {} to {} and {} m (l = a + b)",
+                    shortest(l),
+                    shortest(a),
+                    shortest(b),
+                    shortest(a * s),
+                    shortest(b * s)
                 ));
             }
             a *= s;
             b *= s;
         } else if set_ab && !params.was_set("l") {
             if a + b != l {
-                params.derived.push(format!("l = a + b = {a} + {b} = {} m (was {l} m)", a + b));
+                params.derived.push(format!(
+                    "l = a + b = {} + {} = {} m (was {} m)",
+                    shortest(a),
+                    shortest(b),
+                    shortest(a + b),
+                    shortest(l)
+                ));
             }
             l = a + b;
         } else if (a + b - l).abs() > 1e-9 * l {
