@@ -25,8 +25,8 @@ fn hip_torque_footfall_control_hits_the_footholds() {
     let s = find_gaits(&w, Options::default());
     let g = &s.gaits[1];
     let opts = Options::default();
-    let lin = linearise(&w, opts, &g.fixed_point, "hip_torque", 1e-5).unwrap();
-    assert!(lin.d.abs() > 1e-3, "hip torque changes this step's length: {}", lin.d);
+    let lin = linearise(&w, opts, &g.fixed_point, &["hip_torque".into()], 1e-5).unwrap();
+    assert!(lin.d[0].abs() > 1e-3, "hip torque changes this step's length: {}", lin.d[0]);
     let law = footfall_law(&lin).unwrap();
     let l0 = lin.step_length;
     // steps 1% longer and shorter than the gait's, alternating with runs of the gait's own
@@ -36,7 +36,7 @@ fn hip_torque_footfall_control_hits_the_footholds() {
     let x0 = g.fixed_point.state;
     let linear =
         Controller::Footfall { law: Box::new(law.clone()), footholds: targets.clone(), exact: false };
-    let run = run_controlled(&w, opts, "hip_torque", &x0, &linear, 100).unwrap();
+    let run = run_controlled(&w, opts, &["hip_torque".into()], &x0, &linear, 100).unwrap();
     assert!(run.stopped.is_none(), "{:?}", run.stopped);
     assert_eq!(run.steps.len(), targets.len());
     // McGeer's linear law: each foot misses by second-order terms only (measured: at most
@@ -52,14 +52,14 @@ fn hip_torque_footfall_control_hits_the_footholds() {
     assert!((run.steps[0].foothold - targets[0]).abs() < 1e-7);
     // with Newton on the real stride, every foot lands on its foothold
     let exact = Controller::Footfall { law: Box::new(law), footholds: targets.clone(), exact: true };
-    let run = run_controlled(&w, opts, "hip_torque", &x0, &exact, 100).unwrap();
+    let run = run_controlled(&w, opts, &["hip_torque".into()], &x0, &exact, 100).unwrap();
     assert!(run.stopped.is_none(), "{:?}", run.stopped);
     for st in &run.steps {
         assert!((st.foothold - st.target.unwrap()).abs() < 1e-10, "step {}", st.step);
         assert!(st.energy.imbalance.abs() < 1e-7, "{:?}", st.energy);
     }
     // a longer step needs more torque (it swings the leg forward faster and further)
-    assert!(run.steps[1].input > run.steps[0].input);
+    assert!(run.steps[1].input[0] > run.steps[0].input[0]);
 }
 
 #[test]

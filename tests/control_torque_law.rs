@@ -14,8 +14,12 @@ impl TorqueLaw for ConstantHip {
     fn forces<D: Real>(&self, _w: &CompassGait, _x: &[D; 4]) -> [D; 2] {
         [c(self.0), c(-self.0)]
     }
-    fn work(&self, _w: &CompassGait, start: &[f64; 4], pre: &[f64; 4]) -> Option<f64> {
-        Some(self.0 * ((pre[0] - pre[1]) - (start[0] - start[1])))
+}
+
+impl ConstantHip {
+    /// `tau (phi_pre - phi_start)` on the inter-leg angle `phi = theta_st - theta_sw`.
+    fn work(&self, start: &[f64; 4], pre: &[f64; 4]) -> f64 {
+        self.0 * ((pre[0] - pre[1]) - (start[0] - start[1]))
     }
 }
 
@@ -29,9 +33,13 @@ impl TorqueLaw for HipSpring {
         let tau = (x[1] - x[0]) * self.0;
         [-tau, tau]
     }
-    fn work(&self, _w: &CompassGait, start: &[f64; 4], pre: &[f64; 4]) -> Option<f64> {
+}
+
+impl HipSpring {
+    /// The drop of the spring's potential `k (theta_st - theta_sw)^2 / 2`.
+    fn work(&self, start: &[f64; 4], pre: &[f64; 4]) -> f64 {
         let v = |x: &[f64; 4]| 0.5 * self.0 * (x[0] - x[1]).powi(2);
-        Some(v(start) - v(pre))
+        v(start) - v(pre)
     }
 }
 
@@ -47,7 +55,11 @@ fn a_constant_law_reproduces_the_hip_torque_parameter() {
         for i in 0..4 {
             assert!((ga.fixed_point.state[i] - gb.fixed_point.state[i]).abs() < 1e-12);
         }
-        let e = step_energy(&by_law, &gb.fixed_point.state, &gb.fixed_point.stride);
+        let fp = &gb.fixed_point;
+        let e = step_energy(&by_law, &fp.state, &fp.stride);
+        // the law's integrated power against its closed form
+        let closed = by_law.law.work(&fp.state, &fp.stride.pre);
+        assert!((e.swing_work - closed).abs() < 1e-9, "{} against {closed}", e.swing_work);
         assert!((e.swing_work - e.collision_loss).abs() < 1e-7, "{e:?}");
         assert!(e.imbalance.abs() < 1e-7);
     }
@@ -72,6 +84,7 @@ fn a_state_feedback_law_keeps_the_stride_jacobian_exact() {
     // the spring only trades energy within the step: the energy equation closes
     let fp = &g.fixed_point;
     let e = step_energy(&w, &fp.state, &fp.stride);
+    assert!((e.swing_work - w.law.work(&fp.state, &fp.stride.pre)).abs() < 1e-9, "{e:?}");
     assert!(e.imbalance.abs() < 1e-7, "{e:?}");
     assert!((e.gravity_work + e.swing_work - e.collision_loss).abs() < 1e-7);
     // and it changes the gait

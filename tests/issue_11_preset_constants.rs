@@ -183,6 +183,28 @@ fn mcgeer_arc_states_its_values_are_representative() {
 }
 
 #[test]
+fn mcgeer_table1_is_on_a_two_and_a_half_percent_slope_with_fitted_mass_properties() {
+    // McGeer 1991, Table 1: a 2.5% slope (rise over run: atan(0.025)); c, r and R are fitted
+    // to the table's long-period eigenvalues (tests/issue_11_mcgeer_table1.rs checks the fit)
+    assert_source(
+        "mcgeer-table1",
+        &[
+            ("M", 0.0),
+            ("m", 0.5),
+            ("r", 0.35477),
+            ("l", 1.0),
+            ("c", 0.45437),
+            ("w", 0.0),
+            ("R", 0.52047),
+            ("g", 1.0),
+            ("slope", 0.025f64.atan()),
+            ("pushoff", 0.0),
+            ("pushoff_angle", 0.0),
+        ],
+    );
+}
+
+#[test]
 fn simplest_file_is_garcia_1998_with_a_small_foot_mass() {
     // Garcia, Chatterjee, Ruina & Coleman 1998: slope 0.009, foot mass beta -> 0 (1e-6 here)
     assert_source("simplest-file", &[("beta", 1e-6), ("slope", 0.009)]);
@@ -199,6 +221,7 @@ fn every_preset_is_checked_here() {
         "roundfoot",
         "roundfoot-level",
         "mcgeer-arc",
+        "mcgeer-table1",
         "simplest-file",
     ];
     for (name, _) in FILE_MODELS {

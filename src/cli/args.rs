@@ -61,14 +61,15 @@ pub enum Command {
     Metastable(super::metastable::MetastableArgs),
     /// Mean steps to failure against terrain roughness, by the chain, Monte Carlo or both.
     Roughness(super::roughness::RoughnessArgs),
-    /// Step-to-step control of a gait by one input (any parameter, changed between steps):
-    /// discrete LQR, or footfall control onto footholds.
+    /// Step-to-step control of a gait by one input or several (any parameters, changed
+    /// between steps): discrete LQR, or footfall control onto footholds.
     Control {
         #[command(flatten)]
         walker: WalkerArgs,
-        /// The parameter to change between steps, e.g. pushoff, hip_torque, slope.
-        #[arg(long)]
-        input: String,
+        /// The parameters to change between steps, e.g. pushoff, hip_torque, slope; several
+        /// at once as a comma list, `hip_torque,pushoff` (McGeer 1991 eq. 25).
+        #[arg(long, value_delimiter = ',', required = true)]
+        input: Vec<String>,
         /// Stabilise the gait by discrete LQR on the linearised stride function.
         #[arg(long)]
         lqr: bool,

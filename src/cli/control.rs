@@ -1,5 +1,5 @@
-//! `ambler control MODEL --input NAME (--lqr | --footholds FILE)`: step-to-step control of a
-//! gait, reporting the input used each step, the error, and the energy.
+//! `ambler control MODEL --input NAME[,NAME...] (--lqr | --footholds FILE)`: step-to-step
+//! control of a gait, reporting the inputs used each step, the error, and the energy.
 
 use super::output::{num, write_atomic};
 use super::start::parse_state;
@@ -18,7 +18,7 @@ use std::path::PathBuf;
 
 /// What the user asked for.
 pub struct ControlArgs {
-    pub input: String,
+    pub input: Vec<String>,
     pub lqr: bool,
     pub footholds: Option<PathBuf>,
     pub steps: Option<usize>,
@@ -84,15 +84,20 @@ fn moduli(m: &[Mode]) -> String {
 }
 
 fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArgs) -> Result<()> {
-    let spec = w.params().specs.iter().find(|s| s.name == c.input).with_context(|| {
-        let names: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
-        format!(
-            "{} has no parameter '{}' to use as --input; its parameters are: {}",
-            w.name(),
-            c.input,
-            names.join(", ")
-        )
-    })?;
+    let mut specs = Vec::with_capacity(c.input.len());
+    for input in &c.input {
+        let spec = w.params().specs.iter().find(|s| &s.name == input).with_context(|| {
+            let names: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
+            format!(
+                "{} has no parameter '{input}' to use as --input; its parameters are: {}",
+                w.name(),
+                names.join(", ")
+            )
+        })?;
+        specs.push(spec);
+    }
+    ambler::control::check_inputs(w, &c.input)?;
+    let units: Vec<&str> = specs.iter().map(|s| s.unit).collect();
     let footholds = match &c.footholds {
         Some(p) => {
             let text = std::fs::read_to_string(p)
@@ -103,6 +108,16 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     };
     let gait = pick_gait(w, options, c.gait.as_deref(), c.lqr)?;
     let lin = linearise(w, options, &gait.fixed_point, &c.input, H)?;
+    let inputs_at = |u: &[f64]| {
+        c.input
+            .iter()
+            .zip(u)
+            .zip(&units)
+            .map(|((n, v), unit)| format!("{n} = {} {unit}", num(*v)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let row = |v: &[f64; N]| v.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", ");
     let mut x0 = gait.fixed_point.state;
     if let Some(p) = &c.perturb {
         let d = parse_state(w, p, false)?;
@@ -115,13 +130,12 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     let mut report = String::new();
     let _ = writeln!(
         report,
-        "{} {} ({}), input {} = {} {}",
+        "{} {} ({}), input{} {}",
         w.name(),
         ambler::gait::gait_label(&gait.name),
         if gait.stable { "stable" } else { "unstable" },
-        c.input,
-        num(lin.u_star),
-        spec.unit
+        if c.input.len() > 1 { "s" } else { "" },
+        inputs_at(&lin.u_star)
     );
     let _ = writeln!(
         report,
@@ -130,33 +144,33 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
         u.length,
         moduli(&gait.modes)
     );
-    let _ = writeln!(
-        report,
-        "  dx_next/du  = [{}]   (per {})",
-        lin.b.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", "),
-        spec.unit
-    );
-    let _ = writeln!(
-        report,
-        "  dL/du       = {}   dL/dx = [{}]",
-        num(lin.d),
-        lin.c.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", ")
-    );
+    for (j, name) in c.input.iter().enumerate() {
+        let du = if c.input.len() > 1 { format!("du({name})") } else { "du".into() };
+        let _ = writeln!(report, "  {:<11} = [{}]   (per {})", format!("dx_next/{du}"), row(&lin.b[j]), units[j]);
+        let dl = format!("dL/{du}");
+        if j + 1 < c.input.len() {
+            let _ = writeln!(report, "  {dl:<11} = {}", num(lin.d[j]));
+        } else {
+            let _ = writeln!(report, "  {dl:<11} = {}   dL/dx = [{}]", num(lin.d[j]), row(&lin.c));
+        }
+    }
     let (controller, steps, design_json) = if c.lqr {
         let d = lqr_design(&lin, c.q, c.r)?;
+        let k = d.k.iter().map(|r| format!("[{}]", row(r))).collect::<Vec<_>>().join("; ");
+        let (kl, kr) = if d.k.len() > 1 { ("[", "]") } else { ("", "") };
         let _ = writeln!(
             report,
-            "LQR (Q = {} I, R = {}): u = u* - K (x - x*), K = [{}]",
+            "LQR (Q = {} I, R = {}{}): u = u* - K (x - x*), K = {kl}{k}{kr}",
             c.q,
             c.r,
-            d.k.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", ")
+            if d.k.len() > 1 { " I" } else { "" }
         );
         let _ = writeln!(report, "  closed-loop |eigenvalues| {}", moduli(&d.closed_loop));
         let j = json!({
-            "controller": "lqr", "q": c.q, "r": c.r, "gain": d.k.to_vec(),
+            "controller": "lqr", "q": c.q, "r": c.r, "gain": d.k.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
             "closed_loop_eigenvalues": d.closed_loop.iter().map(|m| [m.value.re, m.value.im]).collect::<Vec<_>>(),
         });
-        let ctl = Controller::Lqr { u_star: lin.u_star, x_star: lin.x_star, k: d.k };
+        let ctl = Controller::Lqr { u_star: lin.u_star.clone(), x_star: lin.x_star, k: d.k };
         (ctl, c.steps.unwrap_or(40), j)
     } else {
         let holds = footholds.expect("checked above");
@@ -166,15 +180,23 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             bail!("--steps {n} asks for more steps than the {} footholds given", holds.len());
         }
         let law = footfall_law(&lin)?;
-        let _ = writeln!(
-            report,
-            "footfall (McGeer 1991 eqs. 23-24): u = u* + (L_target - L* - C (x - x*)) / D, C/D = [{}]{}",
-            law.gain.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", "),
-            if c.exact { ", then Newton on each stride" } else { "" }
-        );
+        let then = if c.exact { ", then Newton on each stride" } else { "" };
+        if c.input.len() == 1 {
+            let _ = writeln!(
+                report,
+                "footfall (McGeer 1991 eqs. 23-24): u = u* + (L_target - L* - C (x - x*)) / D, C/D = [{}]{then}",
+                row(&law.gain[0])
+            );
+        } else {
+            let _ = writeln!(
+                report,
+                "footfall (McGeer 1991 eqs. 23-25): u = u* + D^T (L_target - L* - C (x - x*)) / (D D^T), D^T / (D D^T) = [{}]{then}",
+                law.direction.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", ")
+            );
+        }
         let _ = writeln!(report, "  |eigenvalues| with step lengths held: {}", moduli(&law.closed_loop));
         let j = json!({
-            "controller": "footfall", "exact": c.exact, "gain": law.gain.to_vec(), "footholds": holds,
+            "controller": "footfall", "exact": c.exact, "gain": law.gain.iter().map(|r| r.to_vec()).collect::<Vec<_>>(), "direction": law.direction, "footholds": holds,
             "held_length_eigenvalues": law.closed_loop.iter().map(|m| [m.value.re, m.value.im]).collect::<Vec<_>>(),
         });
         let n = c.steps.unwrap_or(holds.len());
@@ -183,7 +205,7 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     };
     let run = run_controlled(w, options, &c.input, &x0, &controller, steps)?;
     if let Some(path) = &c.out {
-        write_atomic(path, csv(w, &run, &c.input, spec.unit).as_bytes())?;
+        write_atomic(path, csv(w, &run, &c.input, &units).as_bytes())?;
     }
     if c.json {
         let steps_json: Vec<_> = run
@@ -191,7 +213,7 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             .iter()
             .map(|s| {
                 json!({
-                    "step": s.step, "input": s.input, "saturated": s.saturated,
+                    "step": s.step, "inputs": s.input, "saturated": s.saturated,
                     "start": s.start.to_vec(), "period": s.period, "step_length": s.step_length,
                     "foothold": s.foothold, "target": s.target, "state_error": s.state_error,
                     "energy": s.energy,
@@ -199,9 +221,9 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             })
             .collect();
         let v = json!({
-            "model": w.name(), "gait": gait.name, "input": c.input, "input_unit": spec.unit,
+            "model": w.name(), "gait": gait.name, "inputs": c.input, "input_units": units,
             "u_star": lin.u_star, "x_star": lin.x_star.to_vec(), "state_names": names.to_vec(),
-            "b": lin.b.to_vec(), "c": lin.c.to_vec(), "d": lin.d, "design": design_json,
+            "b": lin.b.iter().map(|r| r.to_vec()).collect::<Vec<_>>(), "c": lin.c.to_vec(), "d": lin.d, "design": design_json,
             "steps": steps_json, "stopped": run.stopped,
         });
         outln!("{}", super::output::json_text(&v)?);
@@ -209,10 +231,10 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     }
     print!("{report}");
     let err_head = if c.lqr { "|x - x*|" } else { "miss" };
+    let heads: String = c.input.iter().zip(&units).map(|(n, u)| format!(" {:>16}", format!("{n} [{u}]"))).collect();
     outln!(
-        "{:>5} {:>16} {:>14} {:>14} {:>14} {:>14}",
+        "{:>5}{heads} {:>14} {:>14} {:>14} {:>14}",
         "step",
-        format!("{} [{}]", c.input, spec.unit),
         err_head,
         format!("length [{}]", u.length),
         format!("work [{}]", u.energy),
@@ -224,10 +246,10 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
             (None, Some(t)) => s.foothold - t,
             _ => f64::NAN,
         };
+        let us: String = s.input.iter().map(|v| format!(" {:>16}", format!("{v:.9}"))).collect();
         outln!(
-            "{:>5} {:>16} {:>14} {:>14} {:>14} {:>14}{}",
+            "{:>5}{us} {:>14} {:>14} {:>14} {:>14}{}",
             s.step,
-            format!("{:.9}", s.input),
             format!("{err:.3e}"),
             format!("{:.9}", s.step_length),
             format!("{:.6e}", s.energy.swing_work + s.energy.impulse_work),
@@ -261,9 +283,13 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     Ok(())
 }
 
-fn csv<const N: usize, W: Walker<N>>(w: &W, run: &ControlledRun<N>, input: &str, unit: &str) -> String {
+fn csv<const N: usize, W: Walker<N>>(w: &W, run: &ControlledRun<N>, inputs: &[String], units: &[&str]) -> String {
     let u = w.units();
-    let mut s = format!("step,{input} [{unit}],saturated");
+    let mut s = "step".to_string();
+    for (n, unit) in inputs.iter().zip(units) {
+        let _ = write!(s, ",{n} [{unit}]");
+    }
+    s.push_str(",saturated");
     for (n, su) in w.state_names().iter().zip(w.state_units()) {
         let _ = write!(s, ",{n} [{su}]");
     }
@@ -276,7 +302,11 @@ fn csv<const N: usize, W: Walker<N>>(w: &W, run: &ControlledRun<N>, input: &str,
     );
     let opt = |v: Option<f64>| v.map(|v| format!("{v:.17e}")).unwrap_or_default();
     for st in &run.steps {
-        let _ = write!(s, "{},{:.17e},{}", st.step, st.input, st.saturated);
+        let _ = write!(s, "{}", st.step);
+        for v in &st.input {
+            let _ = write!(s, ",{v:.17e}");
+        }
+        let _ = write!(s, ",{}", st.saturated);
         for v in &st.start {
             let _ = write!(s, ",{v:.17e}");
         }

@@ -236,7 +236,7 @@ fn no_gait_reason<const N: usize, W: Walker<N>>(w: &W, failures: &[String]) -> S
     // powered: its actuators do work between two different states
     let powered = w.gait_seeds().first().is_some_and(|x| {
         let y: [f64; N] = std::array::from_fn(|i| x[i] * 1.1 + 0.01);
-        w.impulse_work(x) != 0.0 || w.swing_work(x, &y) != 0.0
+        w.impulse_work(x) != 0.0 || w.swing_work(x, &y) != 0.0 || w.actuator_power(0, x).is_some()
     });
     if w.slope() <= 0.0 && !powered {
         why.push_str(&format!(

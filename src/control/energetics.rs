@@ -11,7 +11,9 @@ use serde::Serialize;
 pub struct StepEnergy {
     /// Work of gravity: weight times the drop of the stance foot, `W d sin(slope)`.
     pub gravity_work: f64,
-    /// Work of torques during the step.
+    /// Work of torques during the step: the walker's closed forms
+    /// ([`Walker::swing_work`]) plus the integrated power of the actuators that have none
+    /// ([`Stride::actuator_work`]).
     pub swing_work: f64,
     /// Work of impulses at the transition (push-off, kick).
     pub impulse_work: f64,
@@ -44,7 +46,7 @@ pub fn step_energy<W: Walker<N>, const N: usize>(
     let d = walker.step_length(&stride.pre);
     let weight = walker.weight();
     let gravity_work = weight * d * walker.slope().sin();
-    let swing_work = walker.swing_work(start, &stride.pre);
+    let swing_work = walker.swing_work(start, &stride.pre) + stride.actuator_work.unwrap_or(0.0);
     let impulse_work = walker.impulse_work(&stride.pre);
     let collision = collision_loss(walker, last_mode, &stride.pre, &stride.next);
     let energy_change = walker.energy(0, &stride.next) - walker.energy(0, start);

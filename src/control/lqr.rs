@@ -1,6 +1,7 @@
 //! Discrete LQR on the linearised stride function: `u_k = u* - K (x_k - x*)` minimises
-//! `sum (x_k - x*)^T Q (x_k - x*) + R (u_k - u*)^2` over the linear model (Kalman 1960).
-//! `Q = q I` and `R = r`; the state is the start-of-step state in the walker's units.
+//! `sum (x_k - x*)^T Q (x_k - x*) + (u_k - u*)^T R (u_k - u*)` over the linear model (Kalman
+//! 1960). `Q = q I` and `R = r I`; the state is the start-of-step state in the walker's units,
+//! the inputs are in their own units.
 
 use super::linearise::Linearisation;
 use super::riccati::solve_dare;
@@ -11,7 +12,8 @@ use nalgebra::DMatrix;
 /// An LQR gain with what it does to the linear model.
 #[derive(Clone, Debug)]
 pub struct LqrDesign<const N: usize> {
-    pub k: [f64; N],
+    /// One row of the gain per input.
+    pub k: Vec<[f64; N]>,
     /// Eigenvalues of `A` and of the closed loop `A - B K`, by decreasing modulus.
     pub open_loop: Vec<Mode>,
     pub closed_loop: Vec<Mode>,
@@ -29,20 +31,22 @@ pub fn lqr_design<const N: usize>(lin: &Linearisation<N>, q: f64, r: f64) -> Res
             });
         }
     }
-    let bnorm = lin.b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let m = lin.b.len();
+    let bnorm = lin.b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
     if bnorm == 0.0 || !bnorm.is_finite() {
         return Err(AmblerError::NoControlAuthority {
-            input: lin.input.clone(),
+            input: lin.input_label(),
             what: "the next start-of-step state".into(),
             derivative: bnorm,
         });
     }
     let a = DMatrix::from_fn(N, N, |i, j| lin.a[i][j]);
-    let b = DMatrix::from_fn(N, 1, |i, _| lin.b[i]);
-    let sol = solve_dare(&a, &b, &(DMatrix::identity(N, N) * q), &DMatrix::from_element(1, 1, r))?;
-    let k: [f64; N] = std::array::from_fn(|j| sol.k[(0, j)]);
-    let closed: [[f64; N]; N] =
-        std::array::from_fn(|i| std::array::from_fn(|j| lin.a[i][j] - lin.b[i] * k[j]));
+    let b = DMatrix::from_fn(N, m, |i, j| lin.b[j][i]);
+    let sol = solve_dare(&a, &b, &(DMatrix::identity(N, N) * q), &(DMatrix::identity(m, m) * r))?;
+    let k: Vec<[f64; N]> = (0..m).map(|r| std::array::from_fn(|j| sol.k[(r, j)])).collect();
+    let closed: [[f64; N]; N] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| lin.a[i][j] - (0..m).map(|r| lin.b[r][i] * k[r][j]).sum::<f64>())
+    });
     Ok(LqrDesign {
         k,
         open_loop: modes(&lin.a)?,

@@ -1,5 +1,5 @@
 //! Powering and steering gaits: the energy each actuator puts in per step, Kuo's push-off
-//! laws, the linearised stride function with respect to the state and a control input, discrete
+//! laws, the linearised stride function with respect to the state and the control inputs, discrete
 //! LQR on it, and footfall ("stepping stone") control.
 //!
 //! The actuators themselves are walker parameters (the simplest walker's `pushoff` and
@@ -24,7 +24,7 @@ pub use kuo::{
     pushoff_work_at_angle,
 };
 pub use linearise::{Linearisation, linearise};
-pub use linearise::{input_range, input_value};
+pub use linearise::{check_inputs, input_range, input_value, with_inputs};
 pub use lqr::{LqrDesign, lqr_design};
 pub use pumping::{PumpedGait, mcgeer_eq15, passive_slope_for_step, pumped_gait};
 pub use riccati::{RiccatiSolution, solve_dare};

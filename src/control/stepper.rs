@@ -1,9 +1,9 @@
-//! Walking step by step with the control input changed between steps, recording the input,
+//! Walking step by step with the control inputs changed between steps, recording the inputs,
 //! the errors and the energy of every step.
 
 use super::energetics::{StepEnergy, step_energy};
 use super::footfall::FootfallLaw;
-use super::linearise::{input_range, input_value};
+use super::linearise::{check_inputs, input_range, with_inputs};
 use crate::error::Result;
 use crate::gait::StrideMap;
 use crate::num::Options;
@@ -14,8 +14,8 @@ use crate::walkers::Walker;
 pub enum Controller<const N: usize> {
     /// Hold the walker's own value (open loop).
     Hold,
-    /// `u_k = u* - K (x_k - x*)`.
-    Lqr { u_star: f64, x_star: [f64; N], k: [f64; N] },
+    /// `u_k = u* - K (x_k - x*)`, one row of `K` per input.
+    Lqr { u_star: Vec<f64>, x_star: [f64; N], k: Vec<[f64; N]> },
     /// McGeer's stepping-stone law to the foothold positions; with `exact`, each step's input
     /// is then corrected by Newton's method on the real stride until the foot lands on its
     /// target.
@@ -26,9 +26,9 @@ pub enum Controller<const N: usize> {
 #[derive(Clone, Debug)]
 pub struct ControlledStep<const N: usize> {
     pub step: usize,
-    /// The input used, after limiting to the parameter's range.
-    pub input: f64,
-    /// Whether the law asked for a value outside the range.
+    /// The inputs used, after limiting each to its parameter's range.
+    pub input: Vec<f64>,
+    /// Whether the law asked for a value outside an input's range.
     pub saturated: bool,
     pub start: [f64; N],
     pub period: f64,
@@ -60,34 +60,53 @@ fn limit(u: f64, lo: f64, hi: f64) -> (f64, bool) {
     }
 }
 
-/// Walk `steps` steps of `walker` from `x0` with parameter `input` set by `controller`.
+/// Each input limited to its range, and whether any had to be.
+fn limit_all(u: &[f64], ranges: &[(f64, f64)]) -> (Vec<f64>, bool) {
+    let mut any = false;
+    let limited = u
+        .iter()
+        .zip(ranges)
+        .map(|(&v, &(lo, hi))| {
+            let (v, sat) = limit(v, lo, hi);
+            any |= sat;
+            v
+        })
+        .collect();
+    (limited, any)
+}
+
+/// Walk `steps` steps of `walker` from `x0` with the parameters `inputs` set by `controller`.
 pub fn run_controlled<W: Walker<N>, const N: usize>(
     walker: &W,
     options: Options,
-    input: &str,
+    inputs: &[String],
     x0: &[f64; N],
     controller: &Controller<N>,
     steps: usize,
 ) -> Result<ControlledRun<N>> {
-    let u_hold = input_value(walker, input)?;
-    let (lo, hi) = input_range(walker, input);
+    let u_hold = check_inputs(walker, inputs)?;
+    let ranges: Vec<(f64, f64)> = inputs.iter().map(|n| input_range(walker, n)).collect();
     let mut x = *x0;
     let mut foot = 0.0;
     let mut out = Vec::with_capacity(steps);
     for k in 0..steps {
         let (wanted, target, x_star) = match controller {
-            Controller::Hold => (u_hold, None, None),
+            Controller::Hold => (u_hold.clone(), None, None),
             Controller::Lqr { u_star, x_star, k } => {
-                let du: f64 = (0..N).map(|i| k[i] * (x[i] - x_star[i])).sum();
-                (u_star - du, None, Some(*x_star))
+                let u: Vec<f64> = u_star
+                    .iter()
+                    .zip(k)
+                    .map(|(us, row)| us - (0..N).map(|i| row[i] * (x[i] - x_star[i])).sum::<f64>())
+                    .collect();
+                (u, None, Some(*x_star))
             }
             Controller::Footfall { law, footholds, .. } => match footholds.get(k) {
                 Some(&t) => (law.input(&x, t - foot), Some(t), None),
                 None => break,
             },
         };
-        let (mut u, mut saturated) = limit(wanted, lo, hi);
-        let mut w = walker.with_param(input, u)?;
+        let (mut u, mut saturated) = limit_all(&wanted, &ranges);
+        let mut w = with_inputs(walker, inputs, &u)?;
         let mut stride = match StrideMap::new(&w, options).stride(&x) {
             Ok(s) => s,
             Err(e) => {
@@ -99,14 +118,16 @@ pub fn run_controlled<W: Walker<N>, const N: usize>(
             }
         };
         if let (Controller::Footfall { law, exact: true, .. }, Some(t)) = (controller, target) {
-            // Newton with the linear model's slope D: the foot lands on t to round-off
+            // Newton with the linear model's slope D (along the law's direction of least
+            // change for several inputs): the foot lands on t to round-off
             for _ in 0..30 {
                 let miss = foot + w.step_length(&stride.pre) - t;
                 if miss.abs() < 1e-12 {
                     break;
                 }
-                let (un, sat) = limit(u - miss / law.lin.d, lo, hi);
-                let wn = walker.with_param(input, un)?;
+                let next: Vec<f64> = u.iter().zip(&law.direction).map(|(v, dir)| v - dir * miss).collect();
+                let (un, sat) = limit_all(&next, &ranges);
+                let wn = with_inputs(walker, inputs, &un)?;
                 let Ok(sn) = StrideMap::new(&wn, options).stride(&x) else {
                     break;
                 };

@@ -15,12 +15,6 @@ use crate::walkers::{CompassGait, Joint, Params, Units, Walker};
 pub trait TorqueLaw: Clone + Send + Sync {
     /// Generalized forces `(u_st, u_sw)` at state `x` of `walker`.
     fn forces<D: Real>(&self, walker: &CompassGait, x: &[D; 4]) -> [D; 2];
-    /// Work done by the law from `start` to `pre` when it has a closed form (a constant torque
-    /// or a potential force); `None` otherwise, and then the step's swing work is taken from
-    /// the energy change in swing.
-    fn work(&self, _walker: &CompassGait, _start: &[f64; 4], _pre: &[f64; 4]) -> Option<f64> {
-        None
-    }
 }
 
 /// A compass gait driven by a torque law on top of its own actuation parameters.
@@ -51,6 +45,12 @@ impl<L: TorqueLaw> HybridModel<4> for Torqued<L> {
     }
     fn energy(&self, mode: usize, x: &[f64; 4]) -> f64 {
         self.base.energy(mode, x)
+    }
+    /// `u_st w_st + u_sw w_sw`: the law's generalized forces times the leg rates (the base's
+    /// own actuators have closed forms, [`Walker::swing_work`]).
+    fn actuator_power(&self, _mode: usize, x: &[f64; 4]) -> Option<f64> {
+        let u = self.law.forces(&self.base, x);
+        Some(u[0] * x[2] + u[1] * x[3])
     }
 }
 
@@ -101,10 +101,6 @@ impl<L: TorqueLaw + std::fmt::Debug> Walker<4> for Torqued<L> {
         self.base.impulse_work(pre)
     }
     fn swing_work(&self, start: &[f64; 4], pre: &[f64; 4]) -> f64 {
-        let own = self.base.swing_work(start, pre);
-        match self.law.work(&self.base, start, pre) {
-            Some(w) => own + w,
-            None => self.base.energy(0, pre) - self.base.energy(0, start),
-        }
+        self.base.swing_work(start, pre)
     }
 }

@@ -17,6 +17,9 @@ pub struct Stride<const N: usize> {
     pub period: f64,
     /// Energy lost at the impacts inside the step before heel strike (the knee strike).
     pub switch_loss: f64,
+    /// Work of the actuators that have no closed form for it (a PD torque, a feedback law),
+    /// integrated along the step; `None` for a walker without them.
+    pub actuator_work: Option<f64>,
     /// `d next / d start`, when asked for.
     pub jacobian: Option<[[f64; N]; N]>,
 }
@@ -123,9 +126,14 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
         let integ = if sensitivities { &mut self.with_sens } else { &mut self.plain };
         let res = run_step(walker, integ, x, &opts);
         match res.end {
-            StepEnd::HeelStrike { time, pre, post, jacobian } => {
-                Ok(Stride { next: post, pre, period: time, switch_loss: switch_loss(&res.events), jacobian })
-            }
+            StepEnd::HeelStrike { time, pre, post, jacobian, actuator_work } => Ok(Stride {
+                next: post,
+                pre,
+                period: time,
+                switch_loss: switch_loss(&res.events),
+                actuator_work,
+                jacobian,
+            }),
             StepEnd::Fell { guard, time, .. } => {
                 Err(StrideFailure(Outcome::Fell { guard: guard.into(), step: 0, time }))
             }

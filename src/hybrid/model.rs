@@ -55,6 +55,13 @@ pub trait HybridModel<const N: usize>: Sync {
     fn reset<D: Real>(&self, mode: usize, guard: usize, x: &[D; N]) -> [D; N];
     /// Total mechanical energy, kinetic plus potential, in the walker's units.
     fn energy(&self, mode: usize, x: &[f64; N]) -> f64;
+    /// The power at `x` in `mode` of the actuators whose work has no closed form (a PD torque,
+    /// a state-feedback law), in energy per time; `None` for a system without them. A step
+    /// integrates it along the flow ([`super::StepEnd::HeelStrike`]'s `actuator_work`), so that
+    /// every actuator's work enters the energy balance.
+    fn actuator_power(&self, _mode: usize, _x: &[f64; N]) -> Option<f64> {
+        None
+    }
 }
 
 /// Names of the guards that switch mode inside a step (a kneed walker's knee strike), each

@@ -49,6 +49,9 @@ pub enum StepEnd<const N: usize> {
         pre: [f64; N],
         post: [f64; N],
         jacobian: Option<[[f64; N]; N]>,
+        /// The work of the actuators without a closed form over the step, the integral of
+        /// [`HybridModel::actuator_power`] (`None` for a system without them).
+        actuator_work: Option<f64>,
     },
     Fell {
         guard: &'static str,
@@ -120,6 +123,8 @@ pub fn run_step<M: HybridModel<N>, const N: usize>(
     let mut mode = 0usize;
     let mut at_event = vec![0.0; dim];
     let mut dense_buf = vec![0.0; N];
+    let powered = model.actuator_power(mode, x0).is_some();
+    let mut actuator_work = 0.0;
     integ.reset(0.0, &full);
     if let Some(dt) = opts.sample_dt {
         samples.push(Sample { time: 0.0, mode, state: *x0 });
@@ -192,6 +197,9 @@ pub fn run_step<M: HybridModel<N>, const N: usize>(
                 next_sample += dt;
             }
         }
+        if powered {
+            actuator_work += step_work(model, integ, &flow, mode, t_stop, &mut dense_buf);
+        }
         let Some((gi, te)) = hit else {
             if t >= opts.time_limit {
                 return StepResult { end: StepEnd::TimeLimit { time: t }, events, samples };
@@ -219,7 +227,13 @@ pub fn run_step<M: HybridModel<N>, const N: usize>(
                 let jac =
                     opts.sensitivities.then(|| end_of_step_jacobian(model, mode, gi, &pre, &at_event[N..]));
                 return StepResult {
-                    end: StepEnd::HeelStrike { time: te, pre, post, jacobian: jac },
+                    end: StepEnd::HeelStrike {
+                        time: te,
+                        pre,
+                        post,
+                        jacobian: jac,
+                        actuator_work: powered.then_some(actuator_work),
+                    },
                     events,
                     samples,
                 };
@@ -248,6 +262,33 @@ pub fn run_step<M: HybridModel<N>, const N: usize>(
             }
         }
     }
+}
+
+/// The actuators' work from the start of the integrator's last step to `t_stop`: three-point
+/// Gauss-Legendre quadrature of [`HybridModel::actuator_power`] on the dense output (exact
+/// for polynomials of degree 5, so its error is the dense output's).
+fn step_work<M: HybridModel<N>, const N: usize>(
+    model: &M,
+    integ: &mut Integrator,
+    flow: &ModeFlow<'_, M, N>,
+    mode: usize,
+    t_stop: f64,
+    buf: &mut [f64],
+) -> f64 {
+    let (a, b) = (integ.t_prev(), t_stop);
+    if b <= a {
+        return 0.0;
+    }
+    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    let node = (0.6f64).sqrt() * half;
+    [(mid - node, 5.0 / 9.0), (mid, 8.0 / 9.0), (mid + node, 5.0 / 9.0)]
+        .iter()
+        .map(|&(s, weight)| {
+            integ.dense(flow, s, buf);
+            weight * model.actuator_power(mode, &to_array::<N>(buf)).unwrap_or(0.0)
+        })
+        .sum::<f64>()
+        * half
 }
 
 /// A guard that keeps its sign at both ends of a step and stays further from zero than

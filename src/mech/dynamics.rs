@@ -12,7 +12,7 @@ use super::kinematics::{
     LinkFrames, frames, point_position, point_velocity, slope_axes, velocity_product_acceleration,
 };
 use super::linalg::solve_spd_upper;
-use super::model::{MAX_BODIES, MAX_COORDS, MAX_LINKS, Model};
+use super::model::{MAX_BODIES, MAX_COORDS, MAX_LINKS, Model, TorsoControl};
 use super::pairs::{mass_and_bias, momentum_rate};
 use crate::real::{Real, c};
 
@@ -40,11 +40,27 @@ pub struct Dynamics<D> {
     pub q_link: [D; MAX_LINKS],
 }
 
+/// The torso's PD torque on the torso (and its reaction on the stance leg),
+/// `tau = -kp (th_torso - th_ref) - kd w_torso`.
+#[inline]
+fn torso_torque<D: Real>(t: &TorsoControl, f: &LinkFrames<D>) -> D {
+    -(f.angle[t.torso] - t.angle) * t.kp - f.rate[t.torso] * t.kd
+}
+
+/// The power of the torso's PD torque, `tau (w_torso - w_stance)` (it acts between the two
+/// links), or `None` for a walker without a torso. Its damping makes its work depend on the
+/// path, so the step integrates this.
+pub fn torso_power<const N: usize>(model: &Model, phase: usize, x: &[f64; N]) -> Option<f64> {
+    let t = model.torso.as_ref()?;
+    let f = frames(model, phase, x);
+    Some(torso_torque(t, &f) * (f.rate[t.torso] - f.rate[t.stance]))
+}
+
 #[inline]
 fn applied<D: Real>(model: &Model, f: &LinkFrames<D>) -> [D; MAX_LINKS] {
     let mut q = [c::<D>(0.0); MAX_LINKS];
     if let Some(t) = &model.torso {
-        let tau = -(f.angle[t.torso] - t.angle) * t.kp - f.rate[t.torso] * t.kd;
+        let tau = torso_torque(t, f);
         q[t.torso] += tau;
         q[t.stance] -= tau;
     }

@@ -38,7 +38,7 @@ mod trig;
 
 pub use dynamics::{
     Dynamics, Motion, accelerations, accelerations_into, energy, ground_force, joint_torque_residual,
-    kinetic_energy, mass_matrix, motion, potential_energy,
+    kinetic_energy, mass_matrix, motion, potential_energy, torso_power,
 };
 pub use hip_control::{HipControl, HipTorque, com_position, com_velocity};
 pub use impact::{ImpactResult, heel_strike, heel_strike_pushed, knee_strike};

@@ -14,6 +14,7 @@ pub const FILE_MODELS: &[(&str, &str)] = &[
     ("roundfoot", include_str!("../../models/roundfoot.toml")),
     ("roundfoot-level", include_str!("../../models/roundfoot-level.toml")),
     ("mcgeer-arc", include_str!("../../models/mcgeer-arc.toml")),
+    ("mcgeer-table1", include_str!("../../models/mcgeer-table1.toml")),
     ("mcgeer-kneed", include_str!("../../models/mcgeer-kneed.toml")),
     ("chen-kneed", include_str!("../../models/chen-kneed.toml")),
     ("guilan-kneed", include_str!("../../models/guilan-kneed.toml")),

@@ -62,8 +62,10 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     fn impulse_work(&self, _pre: &[f64; N]) -> f64 {
         0.0
     }
-    /// Work done by actuator torques during the step from `start` to `pre`; 0 for a passive
-    /// walker.
+    /// Work done by actuator torques during the step from `start` to `pre`, for the actuators
+    /// whose work has a closed form (a constant torque, a potential force, an energy
+    /// constraint); 0 for a passive walker. The others report their power instead
+    /// ([`HybridModel::actuator_power`]) and the step integrates it.
     fn swing_work(&self, _start: &[f64; N], _pre: &[f64; N]) -> f64 {
         0.0
     }

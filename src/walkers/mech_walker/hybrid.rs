@@ -139,4 +139,7 @@ impl<const N: usize> HybridModel<N> for MechWalker<N> {
     fn energy(&self, mode: usize, x: &[f64; N]) -> f64 {
         mech::energy(&self.model, mode, x)
     }
+    fn actuator_power(&self, mode: usize, x: &[f64; N]) -> Option<f64> {
+        mech::torso_power(&self.model, mode, x)
+    }
 }

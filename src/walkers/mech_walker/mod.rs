@@ -254,7 +254,8 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
     }
     /// The hip law's work `zeta (x_g(pre) - x_g(start))` (Asano's energy constraint, exact
     /// while the torque is within its bound; a step that reached the bound shows the shortfall
-    /// in the energy balance's imbalance). The torso's PD torque is not counted.
+    /// in the energy balance's imbalance). The torso's PD torque has no closed form: its power
+    /// is integrated along the step (`HybridModel::actuator_power`).
     fn swing_work(&self, start: &[f64; N], pre: &[f64; N]) -> f64 {
         match &self.model.hip_control {
             Some(h) => h.work(&self.model, start, pre),
@@ -323,7 +324,9 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
     /// mostly in the leg angle (a mismatch of step length and speed) is "totter" and the one
     /// with comparable angle and stance rate is "speed". The eigenvalue that is zero because
     /// every start state lies on the heel-strike surface is "section". A complex pair is
-    /// named as one oscillation.
+    /// named as one oscillation of the two modes that the real one is not, the real one by the
+    /// same rules against the pair (the pair's angle to stance-rate ratio standing for its
+    /// partner's): so the short gait's strongly unstable real mode is "totter", as in Table 1.
     fn eigen_names(&self, modes: &[(Complex<f64>, &[Complex<f64>])]) -> Vec<String> {
         if self.model.knees.is_some() || self.model.torso.is_some() || modes.len() != 4 {
             return Vec::new();
@@ -337,13 +340,23 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
             let v = modes[i].1;
             v[k].norm() / (v[0].norm() + v[2].norm() + v[3].norm())
         };
+        let ratio = |i: usize| modes[i].1[0].norm() / modes[i].1[2].norm().max(1e-300);
         if complex.len() == 2 {
-            let real = rest.iter().copied().find(|i| !complex.contains(i));
+            let pair = if let Some(r) = rest.iter().copied().find(|i| !complex.contains(i)) {
+                let (own, pair) = if share(r, 3) > 0.5 {
+                    ("swing", "speed-totter")
+                } else if ratio(r) >= ratio(complex[0]) {
+                    ("totter", "swing-speed")
+                } else {
+                    ("speed", "swing-totter")
+                };
+                names[r] = own.into();
+                pair
+            } else {
+                "swing-totter"
+            };
             for &i in &complex {
-                names[i] = "swing-totter (complex pair)".into();
-            }
-            if let Some(r) = real {
-                names[r] = if share(r, 3) > 0.5 { "swing" } else { "speed" }.into();
+                names[i] = format!("{pair} (complex pair)");
             }
             return names;
         }
@@ -351,7 +364,6 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
             rest.iter().copied().max_by(|&a, &b| share(a, 3).total_cmp(&share(b, 3))).unwrap_or(rest[0]);
         names[swing] = "swing".into();
         let others: Vec<usize> = rest.iter().copied().filter(|&i| i != swing).collect();
-        let ratio = |i: usize| modes[i].1[0].norm() / modes[i].1[2].norm().max(1e-300);
         let (t, sp) = if ratio(others[0]) >= ratio(others[1]) {
             (others[0], others[1])
         } else {
