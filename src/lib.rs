@@ -17,6 +17,7 @@ pub mod io;
 pub mod mech;
 pub mod num;
 pub mod plots;
+pub mod progress;
 pub mod real;
 pub mod viz;
 pub mod walkers;

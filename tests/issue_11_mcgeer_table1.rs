@@ -32,7 +32,8 @@ fn the_long_period_gait_has_table_1s_modes_and_names() {
     let got = modes(w, long);
     assert_eq!(got.len(), 3, "{got:?}");
     for (name, z) in table {
-        let (re, im, _) = got.iter().find(|(_, _, n)| n == name).unwrap_or_else(|| panic!("no {name}: {got:?}"));
+        let (re, im, _) =
+            got.iter().find(|(_, _, n)| n == name).unwrap_or_else(|| panic!("no {name}: {got:?}"));
         assert!(im.abs() < 1e-12 && (re - z).abs() < 5e-4, "{name}: {re} {im}i against {z}");
     }
     assert!(long.modes.iter().all(|m| m.value.norm() < 1.0), "stable in all three modes");

@@ -5,7 +5,7 @@ use super::output::{num, write_atomic};
 use super::plot::write_figures;
 use super::sweep::{RangeArgs, parse_range};
 use super::{WalkerArgs, integrator_options};
-use ambler::gait::{DiagramColumn, DiagramOptions, bifurcation_diagram, find_gaits};
+use ambler::gait::{DiagramColumn, DiagramOptions, bifurcation_diagram_with_progress, find_gaits};
 use ambler::plots::diagram_figure;
 use ambler::viz::Figure;
 use ambler::walkers::Walker;
@@ -85,7 +85,10 @@ pub fn run(a: &DiagramArgs) -> Result<()> {
             keep: a.keep,
             integrator,
         };
-        let cols = bifurcation_diagram(w, &gait.fixed_point.state, &opts)?;
+        let progress = super::progress::Progress::reported("bifurcation");
+        let cols = bifurcation_diagram_with_progress(w, &gait.fixed_point.state, &opts, &progress);
+        progress.finish();
+        let cols = cols?;
         if let Some(path) = &a.out {
             let is_json = path.extension().is_some_and(|e| e == "json");
             let text = if is_json {

@@ -6,7 +6,7 @@ use super::grid::parse_grid;
 use super::output::{num, write_atomic};
 use super::plot::write_figures;
 use super::{WalkerArgs, integrator_options};
-use ambler::gait::{ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour};
+use ambler::gait::{ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour_with_progress};
 use ambler::plots::contour_map;
 use ambler::viz::CellMap;
 use ambler::walkers::Walker;
@@ -71,7 +71,10 @@ pub fn run(a: &ContourArgs) -> Result<()> {
     with_walker!(&walker, w => {
         let x = parse_axis(w, "x", &a.x, nx)?;
         let y = parse_axis(w, "y", &a.y, ny)?;
-        let map = contour(w, &x, &y, options)?;
+        let progress = super::progress::Progress::reported("contour");
+        let map = contour_with_progress(w, &x, &y, options, &progress);
+        progress.finish();
+        let map = map?;
         if let Some(path) = &a.out {
             write_atomic(path, csv(w, &map).as_bytes())?;
         }

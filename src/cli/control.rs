@@ -5,7 +5,8 @@ use super::output::{num, write_atomic};
 use super::start::parse_state;
 use super::{WalkerArgs, integrator_options};
 use ambler::control::{
-    ControlledRun, Controller, footfall_law, linearise, lqr_design, read_footholds, run_controlled,
+    ControlledRun, Controller, footfall_law, linearise, lqr_design, read_footholds,
+    run_controlled_with_progress,
 };
 use ambler::gait::{Gait, Mode, find_gaits};
 use ambler::num::Options;
@@ -86,7 +87,7 @@ fn moduli(m: &[Mode]) -> String {
 fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArgs) -> Result<()> {
     let mut specs = Vec::with_capacity(c.input.len());
     for input in &c.input {
-        let spec = w.params().specs.iter().find(|s| &s.name == input).with_context(|| {
+        let spec = w.params().specs.iter().find(|s| s.name == input).with_context(|| {
             let names: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
             format!(
                 "{} has no parameter '{input}' to use as --input; its parameters are: {}",
@@ -146,7 +147,8 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     );
     for (j, name) in c.input.iter().enumerate() {
         let du = if c.input.len() > 1 { format!("du({name})") } else { "du".into() };
-        let _ = writeln!(report, "  {:<11} = [{}]   (per {})", format!("dx_next/{du}"), row(&lin.b[j]), units[j]);
+        let _ =
+            writeln!(report, "  {:<11} = [{}]   (per {})", format!("dx_next/{du}"), row(&lin.b[j]), units[j]);
         let dl = format!("dL/{du}");
         if j + 1 < c.input.len() {
             let _ = writeln!(report, "  {dl:<11} = {}", num(lin.d[j]));
@@ -203,7 +205,10 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
         let ctl = Controller::Footfall { law: Box::new(law), footholds: holds, exact: c.exact };
         (ctl, n, j)
     };
-    let run = run_controlled(w, options, &c.input, &x0, &controller, steps)?;
+    let progress = super::progress::Progress::reported("control");
+    let run = run_controlled_with_progress(w, options, &c.input, &x0, &controller, steps, &progress);
+    progress.finish();
+    let run = run?;
     if let Some(path) = &c.out {
         write_atomic(path, csv(w, &run, &c.input, &units).as_bytes())?;
     }
@@ -231,7 +236,8 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     }
     print!("{report}");
     let err_head = if c.lqr { "|x - x*|" } else { "miss" };
-    let heads: String = c.input.iter().zip(&units).map(|(n, u)| format!(" {:>16}", format!("{n} [{u}]"))).collect();
+    let heads: String =
+        c.input.iter().zip(&units).map(|(n, u)| format!(" {:>16}", format!("{n} [{u}]"))).collect();
     outln!(
         "{:>5}{heads} {:>14} {:>14} {:>14} {:>14}",
         "step",
@@ -283,7 +289,12 @@ fn control<const N: usize, W: Walker<N>>(w: &W, options: Options, c: &ControlArg
     Ok(())
 }
 
-fn csv<const N: usize, W: Walker<N>>(w: &W, run: &ControlledRun<N>, inputs: &[String], units: &[&str]) -> String {
+fn csv<const N: usize, W: Walker<N>>(
+    w: &W,
+    run: &ControlledRun<N>,
+    inputs: &[String],
+    units: &[&str],
+) -> String {
     let u = w.units();
     let mut s = "step".to_string();
     for (n, unit) in inputs.iter().zip(units) {

@@ -5,7 +5,8 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-/// Counts finished items and redraws at most ten times a second.
+/// Counts finished items, or takes the library's reports ([`ambler::progress::Progress`]), and
+/// redraws at most ten times a second.
 pub struct Progress {
     label: &'static str,
     total: usize,
@@ -28,28 +29,37 @@ impl Progress {
         }
     }
 
+    /// A line for a computation that reports its own progress.
+    pub fn reported(label: &'static str) -> Self {
+        Progress::new(label, 0, 0)
+    }
+
     pub fn tick(&self) {
         let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        self.draw(done as f64, self.total as f64, &format!("{done}/{}", self.total));
+    }
+
+    fn draw(&self, done: f64, total: f64, count: &str) {
         if !self.enabled {
             return;
         }
         let Ok(mut last) = self.last_draw.try_lock() else {
             return;
         };
-        if last.elapsed() < Duration::from_millis(100) && done < self.total {
+        if last.elapsed() < Duration::from_millis(100) && done < total {
             return;
         }
         *last = Instant::now();
-        let frac = done as f64 / self.total.max(1) as f64;
+        let frac = (done / total.max(1e-300)).clamp(0.0, 1.0);
         let width = 30;
         let filled = (frac * width as f64) as usize;
         let secs = self.started.elapsed().as_secs_f64();
+        let count = if count.is_empty() { String::new() } else { format!("{count} ") };
         eprint!(
-            "\r{} [{}{}] {done}/{} ({:.0}%) {secs:.1} s",
+            "\r{} [{}{}] {count}({:.0}%) {secs:.1} s",
             self.label,
             "#".repeat(filled),
             " ".repeat(width - filled.min(width)),
-            self.total,
             100.0 * frac
         );
         let _ = std::io::stderr().flush();
@@ -61,5 +71,12 @@ impl Progress {
             eprint!("\r{}\r", " ".repeat(70));
             let _ = std::io::stderr().flush();
         }
+    }
+}
+
+impl ambler::progress::Progress for Progress {
+    fn report(&self, done: f64, total: f64) {
+        let count = if total == 1.0 { String::new() } else { format!("{done:.0}/{total:.0}") };
+        self.draw(done, total, &count);
     }
 }

@@ -5,7 +5,7 @@ use super::output::{num, write_atomic};
 use super::plot::write_figures;
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{
-    Branch, Continuation, ContinuationOptions, PowerLaw, Scale, continue_gaits, fit_power_law,
+    Branch, Continuation, ContinuationOptions, PowerLaw, Scale, continue_gaits_with_progress, fit_power_law,
 };
 use ambler::plots::{continuation_figure, multiplier_figure};
 use ambler::viz::Figure;
@@ -89,7 +89,10 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         let scale = if a.range.log { Scale::Log } else { Scale::Linear };
         let mut opts = ContinuationOptions::new(&a.range.param, from, to, scale, integrator);
         opts.max_period = a.max_period;
-        let c = continue_gaits(w, &opts)?;
+        let progress = super::progress::Progress::reported("sweep");
+        let c = continue_gaits_with_progress(w, &opts, &progress);
+        progress.finish();
+        let c = c?;
         let laws = power_laws(&c, a.range.log);
         let out = to_json(w, &opts, &c, &laws);
         if let Some(path) = &a.out {

@@ -28,5 +28,5 @@ pub use linearise::{check_inputs, input_range, input_value, with_inputs};
 pub use lqr::{LqrDesign, lqr_design};
 pub use pumping::{PumpedGait, mcgeer_eq15, passive_slope_for_step, pumped_gait};
 pub use riccati::{RiccatiSolution, solve_dare};
-pub use stepper::{ControlledRun, ControlledStep, Controller, run_controlled};
+pub use stepper::{ControlledRun, ControlledStep, Controller, run_controlled, run_controlled_with_progress};
 pub use torque_law::{TorqueLaw, Torqued};

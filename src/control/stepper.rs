@@ -84,6 +84,19 @@ pub fn run_controlled<W: Walker<N>, const N: usize>(
     controller: &Controller<N>,
     steps: usize,
 ) -> Result<ControlledRun<N>> {
+    run_controlled_with_progress(walker, options, inputs, x0, controller, steps, &crate::progress::Quiet)
+}
+
+/// [`run_controlled`], telling `progress` after every step.
+pub fn run_controlled_with_progress<W: Walker<N>, const N: usize>(
+    walker: &W,
+    options: Options,
+    inputs: &[String],
+    x0: &[f64; N],
+    controller: &Controller<N>,
+    steps: usize,
+    progress: &dyn crate::progress::Progress,
+) -> Result<ControlledRun<N>> {
     let u_hold = check_inputs(walker, inputs)?;
     let ranges: Vec<(f64, f64)> = inputs.iter().map(|n| input_range(walker, n)).collect();
     let mut x = *x0;
@@ -150,6 +163,7 @@ pub fn run_controlled<W: Walker<N>, const N: usize>(
             energy,
         });
         x = stride.next;
+        progress.report(out.len() as f64, steps as f64);
     }
     Ok(ControlledRun { steps: out, stopped: None, final_state: x })
 }

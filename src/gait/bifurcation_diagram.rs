@@ -41,6 +41,16 @@ pub fn bifurcation_diagram<W: Walker<N>, const N: usize>(
     start: &[f64; N],
     opts: &DiagramOptions,
 ) -> Result<Vec<DiagramColumn<N>>> {
+    bifurcation_diagram_with_progress(walker, start, opts, &crate::progress::Quiet)
+}
+
+/// [`bifurcation_diagram`], telling `progress` after each value.
+pub fn bifurcation_diagram_with_progress<W: Walker<N>, const N: usize>(
+    walker: &W,
+    start: &[f64; N],
+    opts: &DiagramOptions,
+    progress: &dyn crate::progress::Progress,
+) -> Result<Vec<DiagramColumn<N>>> {
     let mut attractor = *start;
     let mut out = Vec::with_capacity(opts.values.len());
     for &value in &opts.values {
@@ -66,6 +76,7 @@ pub fn bifurcation_diagram<W: Walker<N>, const N: usize>(
         }
         let period = if failure.is_none() { cycle_period(&kept, opts.keep / 2) } else { None };
         out.push(DiagramColumn { value, kept, failure, period });
+        progress.report(out.len() as f64, opts.values.len() as f64);
     }
     Ok(out)
 }

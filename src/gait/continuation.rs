@@ -284,6 +284,7 @@ pub(crate) fn follow<W: Walker<N>, const N: usize>(
             break BranchEnd::RangeEnd { value };
         }
         points.push(next.point.clone());
+        report_position(pb, next.y[N]);
         let radius = next.point.eigenvalues.first().map_or(0.0, |m| m.norm());
         if radius > TOO_UNSTABLE {
             break BranchEnd::TooUnstable { value: next.point.value, multiplier: radius };
@@ -294,7 +295,16 @@ pub(crate) fn follow<W: Walker<N>, const N: usize>(
             ds = (ds * 1.4).min(ds_max);
         }
     };
+    if let BranchEnd::RangeEnd { value } | BranchEnd::JoinedBranch { value, .. } = &end {
+        report_position(pb, opts.to_u(*value));
+    }
     (Branch { gait: start.gait, period_multiple: k, parent: start.parent, points, end }, switches)
+}
+
+/// Tell the progress how far along the range, from `from` (0) to `to` (1), `u` is.
+fn report_position<W: Walker<N>, const N: usize>(pb: &Problem<'_, W, N>, u: f64) {
+    let (u0, u1) = (pb.opts.to_u(pb.opts.from), pb.opts.to_u(pb.opts.to));
+    pb.progress.report(((u - u0) / (u1 - u0)).clamp(0.0, 1.0), 1.0);
 }
 
 /// Follow every gait found at the start of the range, switching to period-2^j branches at
@@ -303,10 +313,20 @@ pub fn continue_gaits<W: Walker<N>, const N: usize>(
     walker: &W,
     opts: &ContinuationOptions,
 ) -> Result<Continuation<N>> {
+    continue_gaits_with_progress(walker, opts, &crate::progress::Quiet)
+}
+
+/// [`continue_gaits`], telling `progress` after every accepted point how far along the
+/// range (from `from` to `to`, 0 to 1) the branch being followed has come.
+pub fn continue_gaits_with_progress<W: Walker<N>, const N: usize>(
+    walker: &W,
+    opts: &ContinuationOptions,
+    progress: &dyn crate::progress::Progress,
+) -> Result<Continuation<N>> {
     check_range(walker, opts)?;
     let w0 = walker.with_param(&opts.param, opts.from)?;
     let search = super::find_gaits(&w0, opts.integrator);
-    let pb = Problem { walker, opts, iterations: std::cell::Cell::new(0) };
+    let pb = Problem { walker, opts, iterations: std::cell::Cell::new(0), progress };
     let u0 = opts.to_u(opts.from);
     let dir = (opts.to_u(opts.to) - u0).signum();
     let starts: Vec<(String, [f64; N])> =

@@ -107,6 +107,17 @@ pub fn contour<W: Walker<N>, const N: usize>(
     y: &GridAxis,
     options: Options,
 ) -> Result<ContourMap<N>> {
+    contour_with_progress(w, x, y, options, &crate::progress::Quiet)
+}
+
+/// [`contour`], telling `progress` how many cells have been searched or reached.
+pub fn contour_with_progress<W: Walker<N>, const N: usize>(
+    w: &W,
+    x: &GridAxis,
+    y: &GridAxis,
+    options: Options,
+    progress: &dyn crate::progress::Progress,
+) -> Result<ContourMap<N>> {
     check_axis(w, x, "x")?;
     check_axis(w, y, "y")?;
     if x.param == y.param {
@@ -136,10 +147,14 @@ pub fn contour<W: Walker<N>, const N: usize>(
     };
     let mut order: Vec<usize> = (0..nx * ny).collect();
     order.sort_by(|&a, &b| centre(a).total_cmp(&centre(b)));
-    for k in order {
+    let total = (nx * ny) as f64;
+    for (searched, k) in order.into_iter().enumerate() {
         if map.cells[k].gaits.iter().any(Option::is_some) {
             continue;
         }
+        // the cells reached by a gait so far, or the cells in search order up to this one
+        let reached = map.cells.iter().filter(|c| c.gaits.iter().any(Option::is_some)).count();
+        progress.report(reached.max(searched) as f64, total);
         let here = cell_walker(w, &map, k)?;
         for g in find_gaits(&here, options).gaits {
             let name = if map.families.contains(&g.name) {

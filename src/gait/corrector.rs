@@ -39,6 +39,8 @@ pub(crate) struct Problem<'a, W, const N: usize> {
     pub opts: &'a ContinuationOptions,
     /// Newton iterations of the last successful correction.
     pub iterations: std::cell::Cell<usize>,
+    /// Told the branch's position in the range after every accepted point.
+    pub progress: &'a dyn crate::progress::Progress,
 }
 
 impl<W: Walker<N>, const N: usize> Problem<'_, W, N> {

@@ -22,12 +22,16 @@ pub use basin::{
 };
 pub use bifurcation::{Bifurcation, Kind as BifurcationKind, TestValues, test_values};
 pub use bifurcation_diagram::{
-    DiagramColumn, DiagramOptions, SAME_STATE, bifurcation_diagram, cycle_period, with_step,
+    DiagramColumn, DiagramOptions, SAME_STATE, bifurcation_diagram, bifurcation_diagram_with_progress,
+    cycle_period, with_step,
 };
 pub use continuation::{
     Branch, BranchEnd, BranchPoint, Continuation, ContinuationOptions, Scale, continue_gaits,
+    continue_gaits_with_progress,
 };
-pub use contour::{ContourCell, ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour};
+pub use contour::{
+    ContourCell, ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour, contour_with_progress,
+};
 pub use eigen::{MARGINAL, Mode, is_stable, modes, spectral_radius};
 pub use first_passage::{Passage, PassageSpec, PassageStats, first_passage, histogram, walk};
 pub use gaits::{Gait, GaitSearch, collision_loss, find_gaits, gait_from_fixed_point};
