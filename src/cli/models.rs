@@ -1,6 +1,6 @@
 //! `ambler models` and `ambler show MODEL`.
 
-use ambler::walkers::{FILE_MODELS, MODELS, ParamKind, model_info};
+use ambler::walkers::{FILE_MODELS, MODELS, ParamKind, ParamSpec, model_info};
 use anyhow::Result;
 
 pub fn list() -> Result<()> {
@@ -31,11 +31,26 @@ pub fn show(name: &str) -> Result<()> {
     outln!("source: {}", m.source);
     outln!("units: {}", m.units);
     outln!();
-    outln!("{:<8} {:<7} {:>14}  {:<34} description", "name", "unit", "default", "valid range");
+    let default = |s: &ParamSpec| {
+        if s.kind == ParamKind::Angle { format!("{:.6}", s.default) } else { format!("{}", s.default) }
+    };
+    let width = |head: &str, f: &dyn Fn(&ParamSpec) -> usize| {
+        m.specs.iter().map(f).chain([head.len()]).max().unwrap_or(0)
+    };
+    let wn = width("name", &|s| s.name.len());
+    let wu = width("unit", &|s| s.unit.chars().count());
+    let wd = width("default", &|s| default(s).len());
+    let wr = width("valid range", &|s| s.range_text().chars().count());
+    outln!("{:<wn$} {:<wu$} {:>wd$}  {:<wr$}  description", "name", "unit", "default", "valid range");
     for s in m.specs {
-        let default =
-            if s.kind == ParamKind::Angle { format!("{:.6}", s.default) } else { format!("{}", s.default) };
-        outln!("{:<8} {:<7} {:>14}  {:<34} {}", s.name, s.unit, default, s.range_text(), s.description);
+        outln!(
+            "{:<wn$} {:<wu$} {:>wd$}  {:<wr$}  {}",
+            s.name,
+            s.unit,
+            default(s),
+            s.range_text(),
+            s.description
+        );
     }
     if m.specs.iter().any(|s| s.kind == ParamKind::Angle) {
         outln!("\nangles are in radians; write --set slope=3deg for degrees");
@@ -46,6 +61,10 @@ pub fn show(name: &str) -> Result<()> {
         outln!("\nstate (just after heel strike; --from, --perturb and --x/--y take these names):");
         for (n, u) in names.iter().zip(units) {
             outln!("  {n:<14} {u}");
+        }
+        let signs = ambler::walkers::Walker::sign_convention(w);
+        if !signs.is_empty() {
+            outln!("  signs: {signs}");
         }
     });
     Ok(())

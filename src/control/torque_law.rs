@@ -67,6 +67,9 @@ impl<L: TorqueLaw + std::fmt::Debug> Walker<4> for Torqued<L> {
     fn units(&self) -> Units {
         self.base.units()
     }
+    fn sign_convention(&self) -> &'static str {
+        self.base.sign_convention()
+    }
     fn state_names(&self) -> [&'static str; 4] {
         self.base.state_names()
     }

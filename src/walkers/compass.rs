@@ -412,6 +412,9 @@ impl Walker<4> for CompassGait {
     fn units(&self) -> Units {
         SI
     }
+    fn sign_convention(&self) -> &'static str {
+        "each leg's angle from the vertical, of the line from its foot to the hip, positive leaning forward (down the slope)"
+    }
     fn state_names(&self) -> [&'static str; 4] {
         ["theta_st", "theta_sw", "theta_st_dot", "theta_sw_dot"]
     }

@@ -115,6 +115,9 @@ impl Walker<2> for RimlessWheel {
     fn units(&self) -> Units {
         SCALED
     }
+    fn sign_convention(&self) -> &'static str {
+        "theta is the stance spoke's angle from the slope normal, positive with the hub behind the contact point; the wheel rolls downhill as theta decreases"
+    }
     fn state_names(&self) -> [&'static str; 2] {
         ["theta", "theta_dot"]
     }

@@ -315,6 +315,9 @@ impl Walker<4> for SimplestWalker {
     fn units(&self) -> Units {
         SCALED
     }
+    fn sign_convention(&self) -> &'static str {
+        "theta is the stance leg's angle from the slope normal, positive with the hip behind the stance foot (Garcia 1998); the walker advances as theta decreases; phi is the swing leg's angle from the stance leg, in the same sense"
+    }
     fn state_names(&self) -> [&'static str; 4] {
         ["theta", "theta_dot", "phi", "phi_dot"]
     }

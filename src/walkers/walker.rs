@@ -39,6 +39,10 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     fn state_names(&self) -> [&'static str; N];
     /// Unit of each state variable.
     fn state_units(&self) -> [&'static str; N];
+    /// What the state's angles are measured from and which way is positive, for `ambler show`.
+    fn sign_convention(&self) -> &'static str {
+        ""
+    }
     /// The ground slope [rad], positive downhill in the direction of walking.
     fn slope(&self) -> f64;
     /// Total weight `m g` of the walker, for the cost of transport.

@@ -175,6 +175,9 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
     fn units(&self) -> Units {
         if self.file.scaled { SCALED } else { SI }
     }
+    fn sign_convention(&self) -> &'static str {
+        "each link's angle from the vertical, of its axis from the foot side to the hip side (the torso's from the hip up), positive leaning forward (down the slope)"
+    }
     fn state_names(&self) -> [&'static str; N] {
         let names: &[&str] = match (self.model.knees.is_some(), self.model.torso.is_some()) {
             (false, false) => &NAMES_STRAIGHT,
