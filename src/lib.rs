@@ -12,6 +12,7 @@ pub mod biomech;
 pub mod control;
 pub mod error;
 pub mod gait;
+pub mod human;
 pub mod hybrid;
 pub mod io;
 pub mod mech;

@@ -88,6 +88,9 @@ pub struct SideResult {
     pub vertical_grf_bw: Vec<f64>,
     /// Forward velocity of the MT2 marker at each frame [m/s].
     pub toe_velocity: Vec<f64>,
+    /// This foot's sagittal ground reaction per kg at each frame, filtered: (F_x, F_y) [N/kg]
+    /// and its moment about the lab origin in the plane [N m/kg] (zero off the plates).
+    pub load: Vec<[f64; 3]>,
 }
 
 /// Both legs of a trial.
@@ -103,7 +106,7 @@ pub struct TrialResult {
 }
 
 /// A 3-D trajectory.
-type Points = Vec<[f64; 3]>;
+pub type Points = Vec<[f64; 3]>;
 
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
@@ -135,6 +138,99 @@ fn lab_up(c3d: &C3d) -> [f64; 3] {
     }
 }
 
+/// The plane of progression of a C3D trial (see the module notes): unit forward and up axes
+/// in lab coordinates, and the factor from the file's point unit to metres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SagittalPlane {
+    pub forward: [f64; 3],
+    pub up: [f64; 3],
+    pub to_m: f64,
+}
+
+/// The pelvis of a trial at every frame, in metres (lab axes): mid-ASIS, a point 0.1 m below
+/// it along the pelvis's up axis, and the hip joint centres (left, right).
+#[derive(Debug, Clone)]
+pub struct Pelvis {
+    pub top: Points,
+    pub bottom: Points,
+    pub hips: [Points; 2],
+}
+
+impl SagittalPlane {
+    /// Forward: the horizontal part of mid-PSIS -> mid-ASIS, averaged over the trial.
+    pub fn of(c3d: &C3d) -> Result<SagittalPlane> {
+        let to_m = match c3d.point_units.to_ascii_lowercase().as_str() {
+            "m" => 1.0,
+            "cm" => 0.01,
+            _ => 0.001,
+        };
+        let up = lab_up(c3d);
+        let mut plane = SagittalPlane { forward: [0.0; 3], up, to_m };
+        let (lasis, rasis) = (plane.marker(c3d, "LASIS")?, plane.marker(c3d, "RASIS")?);
+        let (lpsis, rpsis) = (plane.marker(c3d, "LPSIS")?, plane.marker(c3d, "RPSIS")?);
+        let mut fwd = [0.0; 3];
+        for i in 0..c3d.n_frames {
+            let a = sub(mid(lasis[i], rasis[i]), mid(lpsis[i], rpsis[i]));
+            if a.iter().all(|c| c.is_finite()) {
+                fwd = add(fwd, sub(a, scale(up, dot(a, up))));
+            }
+        }
+        if dot(fwd, fwd) == 0.0 {
+            return Err(BiomechError::Invalid {
+                what: c3d.path.clone(),
+                reason: "the pelvis markers give no forward direction".into(),
+            });
+        }
+        plane.forward = unit(fwd);
+        Ok(plane)
+    }
+
+    /// A marker's trajectory in metres (lab axes).
+    pub fn marker(&self, c3d: &C3d, label: &str) -> Result<Points> {
+        Ok(c3d.point(label)?.into_iter().map(|p| scale(p, self.to_m)).collect())
+    }
+
+    /// `(p . forward, p . up)` of a point in metres.
+    pub fn project(&self, p: [f64; 3]) -> [f64; 2] {
+        [dot(p, self.forward), dot(p, self.up)]
+    }
+
+    /// Pelvis frame and hip joint centres (Harrington et al. 2007, mm: posterior -0.24 PD -
+    /// 9.9, inferior -0.30 PW - 10.9, lateral 0.33 PW + 7.3; PW the inter-ASIS width, PD the
+    /// pelvis depth between the ASIS and PSIS mid-points).
+    pub fn pelvis(&self, c3d: &C3d) -> Result<Pelvis> {
+        let n = c3d.n_frames;
+        let (lasis, rasis) = (self.marker(c3d, "LASIS")?, self.marker(c3d, "RASIS")?);
+        let (lpsis, rpsis) = (self.marker(c3d, "LPSIS")?, self.marker(c3d, "RPSIS")?);
+        let mut top = Vec::with_capacity(n);
+        let mut bottom = Vec::with_capacity(n);
+        let mut hips = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        for i in 0..n {
+            let masis = mid(lasis[i], rasis[i]);
+            let mpsis = mid(lpsis[i], rpsis[i]);
+            let right = unit(sub(rasis[i], lasis[i]));
+            let ant0 = sub(masis, mpsis);
+            let ant = unit(sub(ant0, scale(right, dot(ant0, right))));
+            let pelvis_up = cross(right, ant);
+            // Positions are in metres here; the regression is in millimetres.
+            let pw_mm = dot(sub(rasis[i], lasis[i]), sub(rasis[i], lasis[i])).sqrt() * 1000.0;
+            let pd_mm = dot(ant0, ant0).sqrt() * 1000.0;
+            let back = (-0.24 * pd_mm - 9.9) / 1000.0;
+            let down = (-0.30 * pw_mm - 10.9) / 1000.0;
+            let lat = (0.33 * pw_mm + 7.3) / 1000.0;
+            for (s, lateral) in [(0, scale(right, -1.0)), (1, right)] {
+                hips[s].push(add(
+                    add(masis, scale(ant, back)),
+                    add(scale(pelvis_up, down), scale(lateral, lat)),
+                ));
+            }
+            top.push(masis);
+            bottom.push(sub(masis, scale(pelvis_up, 0.1)));
+        }
+        Ok(Pelvis { top, bottom, hips })
+    }
+}
+
 /// Run the sagittal inverse dynamics on both legs (or those in `settings.sides`).
 pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
     let mass = match settings.mass_kg {
@@ -156,65 +252,17 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
             reason: format!("{n} frames; at least 3 needed"),
         });
     }
-    let to_m = match c3d.point_units.to_ascii_lowercase().as_str() {
-        "m" => 1.0,
-        "cm" => 0.01,
-        _ => 0.001,
-    };
-    let marker = |label: &str| -> Result<Vec<[f64; 3]>> {
-        Ok(c3d.point(label)?.into_iter().map(|p| scale(p, to_m)).collect())
-    };
-    let (lasis, rasis, lpsis, rpsis) =
-        (marker("LASIS")?, marker("RASIS")?, marker("LPSIS")?, marker("RPSIS")?);
-    let up = lab_up(c3d);
-    // Forward: the horizontal part of mid-PSIS -> mid-ASIS, averaged.
-    let mut fwd = [0.0; 3];
-    for i in 0..n {
-        let a = sub(mid(lasis[i], rasis[i]), mid(lpsis[i], rpsis[i]));
-        if a.iter().all(|c| c.is_finite()) {
-            fwd = add(fwd, sub(a, scale(up, dot(a, up))));
-        }
-    }
-    if dot(fwd, fwd) == 0.0 {
-        return Err(BiomechError::Invalid {
-            what: c3d.path.clone(),
-            reason: "the pelvis markers give no forward direction".into(),
-        });
-    }
-    let forward = unit(fwd);
-    let project = |p: [f64; 3]| [dot(p, forward), dot(p, up)];
+    let plane = SagittalPlane::of(c3d)?;
+    let (to_m, up, forward) = (plane.to_m, plane.up, plane.forward);
+    let marker = |label: &str| plane.marker(c3d, label);
+    let project = |p: [f64; 3]| plane.project(p);
     let time: Vec<f64> = (0..n).map(|i| c3d.frame_time(i)).collect();
     let f = settings.filter;
     let track = |pts: &[[f64; 3]], name: &str| -> Result<Track> {
         let (x, y): (Vec<f64>, Vec<f64>) = pts.iter().map(|&p| project(p)).map(|q| (q[0], q[1])).unzip();
         Track::filtered(&time, &x, &y, f.cutoff_hz, f.start, &format!("{}: {name}", c3d.path))
     };
-
-    // Pelvis frame, hip joint centres (Harrington et al. 2007, mm: posterior -0.24 PD - 9.9,
-    // inferior -0.30 PW - 10.9, lateral 0.33 PW + 7.3; PW the inter-ASIS width, PD the pelvis
-    // depth between the ASIS and PSIS mid-points).
-    let mut pelvis_top = Vec::with_capacity(n);
-    let mut pelvis_bottom = Vec::with_capacity(n);
-    let mut hjc = [Vec::with_capacity(n), Vec::with_capacity(n)];
-    for i in 0..n {
-        let masis = mid(lasis[i], rasis[i]);
-        let mpsis = mid(lpsis[i], rpsis[i]);
-        let right = unit(sub(rasis[i], lasis[i]));
-        let ant0 = sub(masis, mpsis);
-        let ant = unit(sub(ant0, scale(right, dot(ant0, right))));
-        let pelvis_up = cross(right, ant);
-        // Positions are in metres here; the regression is in millimetres.
-        let pw_mm = dot(sub(rasis[i], lasis[i]), sub(rasis[i], lasis[i])).sqrt() * 1000.0;
-        let pd_mm = dot(ant0, ant0).sqrt() * 1000.0;
-        let back = (-0.24 * pd_mm - 9.9) / 1000.0;
-        let down = (-0.30 * pw_mm - 10.9) / 1000.0;
-        let lat = (0.33 * pw_mm + 7.3) / 1000.0;
-        for (s, lateral) in [(0, scale(right, -1.0)), (1, right)] {
-            hjc[s].push(add(add(masis, scale(ant, back)), add(scale(pelvis_up, down), scale(lateral, lat))));
-        }
-        pelvis_top.push(masis);
-        pelvis_bottom.push(sub(masis, scale(pelvis_up, 0.1)));
-    }
+    let Pelvis { top: pelvis_top, bottom: pelvis_bottom, hips: hjc } = plane.pelvis(c3d)?;
     let pelvis_top_t = track(&pelvis_top, "pelvis")?;
     let pelvis_bottom_t = track(&pelvis_bottom, "pelvis")?;
 
@@ -352,6 +400,7 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
             kinematic_events: kin,
             vertical_grf_bw,
             toe_velocity,
+            load,
         });
     }
     Ok(TrialResult { mass_kg: mass, forward, time, sides, analog_time, total_vertical_n })

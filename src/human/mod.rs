@@ -1,0 +1,8 @@
+//! The human body as a walker: segment models built on the multibody core
+//! ([`crate::mech::multibody`]) and driven by the gait lab's data ([`crate::biomech`]).
+
+pub mod body;
+pub mod error;
+pub mod trial_motion;
+
+pub use error::HumanError;
