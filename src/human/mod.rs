@@ -3,6 +3,8 @@
 
 pub mod body;
 pub mod error;
+pub mod inverse;
+pub mod nine_segment;
 pub mod trial_motion;
 
 pub use error::HumanError;

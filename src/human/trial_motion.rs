@@ -51,6 +51,9 @@ pub struct TrialMotion {
     pub ankle: [Vec<[f64; 2]>; 2],
     /// Per side: the rear foot's marker angle when flat [rad].
     pub foot_flat_angle: [f64; 2],
+    /// Per side: the gait lab's leg-only inverse dynamics ([`crate::biomech::inverse`]) with
+    /// the plates: hip, knee, ankle moments [N m/kg] (flexion, flexion, plantarflexion +).
+    pub lab_moment: [[Vec<f64>; 3]; 2],
     /// Mean measured thigh and shank lengths, per side [m].
     pub thigh_length: [f64; 2],
     pub shank_length: [f64; 2],
@@ -211,6 +214,7 @@ pub fn trial_motion(c3d: &C3d, settings: &TrialSettings) -> Result<TrialMotion> 
         plate_load,
         ankle,
         foot_flat_angle: flat,
+        lab_moment: [sides[0].result.moment.clone(), sides[1].result.moment.clone()],
         thigh_length: [legs[0].thigh.length, legs[1].thigh.length],
         shank_length: [legs[0].shank.length, legs[1].shank.length],
     })

@@ -18,6 +18,11 @@ pub enum Constraint {
     /// its rows are world axes (x, y for planar contacts; x, y, z for spatial ones), and its
     /// multipliers the ground's force (or impulse) on the body there.
     Contact(usize),
+    /// Contact `k`'s normal row only: the contact point does not move along the ground normal
+    /// (it may slide); its multiplier is the normal force. A foot flat on the ground is one
+    /// point held (`Contact`) and a second point held on the ground (`ContactNormal`): three
+    /// independent rows in the plane, where two full contacts would give four dependent ones.
+    ContactNormal(usize),
     /// Velocity coordinate `k` is held (a locked joint); its multiplier is the lock's
     /// generalized force.
     Lock(usize),
@@ -27,7 +32,7 @@ pub enum Constraint {
 pub fn constraint_rows(model: &Model, k: &Constraint) -> usize {
     match k {
         Constraint::Contact(i) => model.contacts[*i].rows.count(),
-        Constraint::Lock(_) => 1,
+        Constraint::ContactNormal(_) | Constraint::Lock(_) => 1,
     }
 }
 
@@ -52,11 +57,13 @@ pub fn constraint_jacobian<T: Real>(
     let rows: usize = constraints
         .iter()
         .map(|k| match k {
-            Constraint::Contact(i) if *i >= model.contacts.len() => Err(MultibodyError::NoSuchConstraint {
-                what: "contact",
-                index: *i,
-                count: model.contacts.len(),
-            }),
+            Constraint::Contact(i) | Constraint::ContactNormal(i) if *i >= model.contacts.len() => {
+                Err(MultibodyError::NoSuchConstraint {
+                    what: "contact",
+                    index: *i,
+                    count: model.contacts.len(),
+                })
+            }
             Constraint::Lock(i) if *i >= nv => {
                 Err(MultibodyError::NoSuchConstraint { what: "velocity coordinate", index: *i, count: nv })
             }
@@ -91,6 +98,29 @@ pub fn constraint_jacobian<T: Real>(
                     data.jdot_v[row..row + n].copy_from_slice(&acc[..n]);
                 }
                 row += n;
+            }
+            Constraint::ContactNormal(i) => {
+                let ct = &model.contacts[i];
+                let r: V3<T> = scale(lift(ct.normal), c(-ct.radius));
+                let nrm: V3<T> = lift(ct.normal);
+                point_jacobian(model, data, ct.body, ct.centre);
+                for col in 0..nv {
+                    let w = [data.point_jac[col], data.point_jac[nv + col], data.point_jac[2 * nv + col]];
+                    let wr = cross(w, r);
+                    let mut s = c::<T>(0.0);
+                    for a in 0..3 {
+                        s += nrm[a] * (data.point_jac[(3 + a) * nv + col] + wr[a]);
+                    }
+                    data.jac[row * nv + col] = s;
+                }
+                if with_jdot_v {
+                    let acc = add(
+                        point_acceleration(data, ct.body, ct.centre),
+                        cross(angular_acceleration(data, ct.body), r),
+                    );
+                    data.jdot_v[row] = nrm[0] * acc[0] + nrm[1] * acc[1] + nrm[2] * acc[2];
+                }
+                row += 1;
             }
             Constraint::Lock(v) => {
                 data.jac[row * nv + v] = c(1.0);

@@ -11,7 +11,8 @@
 //!   [`inverse_dynamics`] (RNEA, ch. 5), [`mass_matrix`] (CRBA, ch. 6),
 //!   [`forward_dynamics`] (ABA, ch. 7) and [`forward_dynamics_crba`] (CRBA + Cholesky),
 //!   [`constrained_dynamics`] (ch. 8, multipliers as contact forces), [`impulse_solve`]
-//!   (ch. 11, plastic impacts), energy and momentum (ch. 2).
+//!   (ch. 11, plastic impacts), [`project_configuration`] (back onto the constraints after a
+//!   step), energy and momentum (ch. 2).
 //! - Every algorithm is generic over the scalar ([`crate::real::Real`]): on dual
 //!   numbers it returns exact derivatives.
 //!
@@ -79,6 +80,7 @@ mod joint;
 mod kinematics;
 mod legged;
 mod model;
+mod projection;
 mod rnea;
 pub mod spatial;
 
@@ -100,6 +102,7 @@ pub use kinematics::{
 };
 pub use legged::{LeggedTree, LeggedTreeError};
 pub use model::{Body, Contact, ContactRows, Joint, Model, TreeError};
+pub use projection::{constraint_positions, project_configuration};
 pub use rnea::{bias_force, force_at_point, inverse_dynamics};
 
 use crate::real::Real;
