@@ -255,3 +255,37 @@ fn issue_14_a_normal_row_is_the_normal_component_of_the_full_contact() {
     assert_eq!(&d.jac[..11], &full[..]);
     assert_eq!(d.jdot_v[0], full_jv);
 }
+
+#[test]
+fn issue_14_whole_body_inverse_dynamics_on_the_treadmill_trial() {
+    use ambler::biomech::io::C3d;
+    use ambler::human::inverse::{clinical_moments, whole_body_inverse};
+    use ambler::human::trial_motion::{default_settings, trial_motion};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data/gaitalytics_treadmill_c3d/treadmill_events.c3d");
+    let motion = trial_motion(&C3d::read(&path).unwrap(), &default_settings(None)).unwrap();
+    let mut m = NineSegment::new(&body(9.81)).unwrap();
+    let wb = whole_body_inverse(&mut m, &motion).unwrap();
+    // whole-body Newton: the segments' accelerations against the sum of the two plates
+    let [fx, fy] = wb.newton_rms_bw(9.81);
+    assert!(fx < 0.05 && fy < 0.08, "Newton RMS {fx} {fy} BW");
+    // both double supports of every stride are seen
+    let ds = wb.frames.iter().filter(|f| f.phase.double_support()).count();
+    assert!(ds > 200, "{ds} double-support frames");
+    // with the plates, the whole body and the gait lab's leg-only Newton-Euler agree in stance
+    let mut worst: f64 = 0.0;
+    for (i, f) in wb.frames.iter().enumerate() {
+        let c = clinical_moments(&f.moments_plates, wb.mass_kg);
+        for s in 0..2 {
+            if f.phase.feet[s] != FootContact::Off {
+                for j in 0..3 {
+                    worst = worst.max((c[s][j] - motion.lab_moment[s][j][i]).abs());
+                }
+            }
+        }
+    }
+    assert!(worst < 0.3, "largest stance difference to the leg-only moments {worst} N m/kg");
+    // kinematics alone in double support: a stated assumption, within 0.7 N m/kg RMS of the plates
+    let (diff, _) = wb.double_support_difference();
+    assert!(diff.iter().flatten().all(|d| *d < 0.7), "{diff:?}");
+}

@@ -51,6 +51,9 @@ pub enum Command {
     Contour(super::contour::ContourArgs),
     /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
     Gait(super::gait::GaitArgs),
+    /// The nine-segment human model on a C3D trial: whole-body inverse dynamics through single
+    /// and double support.
+    Human(super::human::HumanArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
     /// Rough terrain by Monte Carlo: walkers from a gait until they fall; mean steps to

@@ -16,6 +16,7 @@ mod gait;
 mod gait_output;
 mod gait_report;
 mod grid;
+mod human;
 mod metastable;
 mod models;
 mod passage;
@@ -51,6 +52,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),
         Command::Gait(a) => gait::run(&a),
+        Command::Human(a) => human::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

@@ -10,12 +10,13 @@
 //!    the model ankle's offset from the measured ankle, `M' = M + d_x F_y - d_y F_x`), and the
 //!    RNEA with these external forces gives the moments. The floating base's rows are then the
 //!    residual force and moment that the plates leave unexplained.
-//! 2. **Kinematics alone**: in single support the stance foot takes the whole wrench; in
-//!    double support the trailing foot takes the share `s` of the force at its ball (the
-//!    centre of pressure at the metatarsal head, on the ground), `s = 1 - (3 w^2 - 2 w^3)` with
-//!    `w` the fraction of double support gone (a smooth transition from the trailing to the
-//!    leading foot, the assumption of Ren, Jones & Howard 2008, J Biomech 41:2750-2759), and the
-//!    leading foot the rest of the force and of the moment. The base rows then vanish.
+//! 2. **Kinematics alone**: in single support the stance foot takes the whole wrench. In
+//!    double support each foot's centre of pressure is put at its contact (the heel point on the
+//!    heel, the middle of heel and ball when flat, the toe tip on the toes), which splits the
+//!    vertical force by the moment, `M = x_T F_Ty + x_L F_Ly`; the horizontal force is split
+//!    by a smooth transition, the trailing foot's share `s = 1 - (3 w^2 - 2 w^3)` with `w` the
+//!    fraction of double support gone (after the smooth transition assumption of Ren, Jones &
+//!    Howard 2008, J Biomech 41:2750-2759). The base rows then vanish.
 //!
 //! Phases of each foot: in stance from foot strike to foot off (the trial's events); on the heel
 //! while the rear foot points up more than [`FLAT_TOLERANCE`], on the toes while it points down
@@ -38,7 +39,8 @@ pub type Wrench = [f64; 3];
 pub struct FrameInverse {
     pub time: f64,
     pub phase: Phase,
-    /// Trailing foot's share of the force in double support (kinematics alone), else NaN.
+    /// Trailing foot's share of the horizontal force in double support (kinematics alone),
+    /// else NaN.
     pub share: f64,
     /// The ground wrench the motion needs (model) and the plates' sum.
     pub model_grf: Wrench,
@@ -112,6 +114,18 @@ pub fn moments_under(
     Ok((std::array::from_fn(|k| tau[act[k]]), [tau[0], tau[1], tau[2]]))
 }
 
+/// The centre of pressure that kinematics alone gives a foot in contact `c` (after kinematics):
+/// the x of its heel point on the heel, of the middle of heel and ball when flat, of its toe
+/// tip on the toes.
+fn cop_of_contact(model: &NineSegment, side: usize, c: FootContact) -> f64 {
+    let (m, d, leg) = (&model.tree.model, &model.data, &model.tree.legs[side]);
+    match c {
+        FootContact::Heel => contact_point(m, d, leg.heel)[0],
+        FootContact::Toe => contact_point(m, d, leg.toe_tip)[0],
+        _ => 0.5 * (contact_point(m, d, leg.heel)[0] + contact_point(m, d, leg.ball)[0]),
+    }
+}
+
 /// The whole-body inverse dynamics of `motion` on `model`.
 pub fn whole_body_inverse(model: &mut NineSegment, motion: &TrialMotion) -> Result<WholeBodyInverse> {
     let legs = model.tree.legs;
@@ -123,7 +137,6 @@ pub fn whole_body_inverse(model: &mut NineSegment, motion: &TrialMotion) -> Resu
             Phase { feet: [foot_contact(motion, 0, i), foot_contact(motion, 1, i)], toes_locked: true };
         let total = ground_wrench(model, q, v, a)?;
         let f = [total[0], total[1]];
-        let m = &model.tree.model;
         // kinematics alone: who carries the wrench
         let stance = [phase.feet[0] != FootContact::Off, phase.feet[1] != FootContact::Off];
         let mut feet = [[0.0; 3]; 2];
@@ -141,10 +154,15 @@ pub fn whole_body_inverse(model: &mut NineSegment, motion: &TrialMotion) -> Resu
                 let end = motion.offs[trail].iter().find(|&&x| x > t).copied().unwrap_or(t);
                 let w = if end > start && start.is_finite() { (t - start) / (end - start) } else { 0.0 };
                 share = 1.0 - smoothstep(w);
-                let ball = contact_point(m, &model.data, legs[trail].ball);
-                let ft = [share * f[0], share * f[1]];
-                feet[trail] = [ft[0], ft[1], ball[0] * ft[1]];
-                feet[lead] = [f[0] - ft[0], f[1] - ft[1], total[2] - feet[trail][2]];
+                // each foot's centre of pressure at its contact: the vertical split follows
+                // from the moment, M = x_T F_Ty + x_L F_Ly on the ground y = 0
+                let x = |s: usize| cop_of_contact(model, s, phase.feet[s]);
+                let (xt, xl) = (x(trail), x(lead));
+                let fty =
+                    if (xt - xl).abs() > 1e-6 { (total[2] - xl * f[1]) / (xt - xl) } else { share * f[1] };
+                let ftx = share * f[0];
+                feet[trail] = [ftx, fty, xt * fty];
+                feet[lead] = [f[0] - ftx, f[1] - fty, total[2] - xt * fty];
             }
             [true, false] => feet[0] = total,
             [false, true] => feet[1] = total,
