@@ -5,6 +5,7 @@
 //! [`hybrid`] (modes, guards, resets, simulation), [`walkers`] (the catalogue), [`gait`]
 //! (stride function, fixed points, stability), [`control`] (powered gaits, energetics,
 //! step-to-step control), [`biomech`] (the gait lab: human walking data, inverse dynamics),
+//! [`human`] (whole-body models of human walking on the multibody core),
 //! with [`io`] (files written whole or not at all) beside them; the `ambler` command is a thin
 //! layer over these.
 
@@ -12,6 +13,7 @@ pub mod biomech;
 pub mod control;
 pub mod error;
 pub mod gait;
+pub mod human;
 pub mod hybrid;
 pub mod io;
 pub mod mech;

@@ -51,6 +51,9 @@ pub enum Command {
     Contour(super::contour::ContourArgs),
     /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
     Gait(super::gait::GaitArgs),
+    /// The seven-link model of seed 001 with spring-damper feet on a gait trial's stride:
+    /// ground forces, mass centre and driving torques.
+    SevenLink(super::seven_link::SevenLinkArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
     /// Rough terrain by Monte Carlo: walkers from a gait until they fall; mean steps to

@@ -23,6 +23,7 @@ mod plot;
 mod progress;
 mod report;
 mod roughness;
+mod seven_link;
 mod simulate;
 mod start;
 mod sweep;
@@ -51,6 +52,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),
         Command::Gait(a) => gait::run(&a),
+        Command::SevenLink(a) => seven_link::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

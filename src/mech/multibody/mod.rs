@@ -11,7 +11,8 @@
 //!   [`inverse_dynamics`] (RNEA, ch. 5), [`mass_matrix`] (CRBA, ch. 6),
 //!   [`forward_dynamics`] (ABA, ch. 7) and [`forward_dynamics_crba`] (CRBA + Cholesky),
 //!   [`constrained_dynamics`] (ch. 8, multipliers as contact forces), [`impulse_solve`]
-//!   (ch. 11, plastic impacts), energy and momentum (ch. 2).
+//!   (ch. 11, plastic impacts), energy and momentum (ch. 2), and compliant ground contact
+//!   ([`compliant_forces`]: spheres on spring-dampers with regularised friction).
 //! - Every algorithm is generic over the scalar ([`crate::real::Real`]): on dual
 //!   numbers it returns exact derivatives.
 //!
@@ -67,6 +68,7 @@
 #![allow(non_snake_case)]
 
 mod aba;
+mod compliant;
 mod constrained;
 mod contact;
 mod crba;
@@ -83,6 +85,7 @@ mod rnea;
 pub mod spatial;
 
 pub use aba::forward_dynamics;
+pub use compliant::{ContactSphere, GroundContact, GroundContactError, SphereContact, compliant_forces};
 pub use constrained::constrained_dynamics;
 pub use contact::{Constraint, constraint_jacobian, constraint_rows, contact_point};
 pub use crba::{forward_dynamics_crba, mass_matrix};

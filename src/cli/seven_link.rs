@@ -1,0 +1,366 @@
+//! `ambler seven-link TRIAL.c3d`: the seven-link model of seed 001 with spring-damper feet,
+//! its joints on the trial's measured stride (or driven by torques with tracking feedback).
+
+use super::output::{check_targets, write_atomic};
+use super::plot::write_figures;
+use ambler::biomech::anthropometry::Anthropometry;
+use ambler::biomech::io::C3d;
+use ambler::biomech::leg2d::FilterSettings;
+use ambler::biomech::signal::PassStart;
+use ambler::biomech::trial::{Side, TrialSettings};
+use ambler::human::seven_link::{SevenLink, SevenLinkBody};
+use ambler::human::seven_link_fit::fit_feet;
+use ambler::human::seven_link_motion::GaitMotion;
+use ambler::human::seven_link_sim::{
+    Gains, Run, Sample, com_arcs, humps, plate_rms_bw, rms_difference, run_prescribed, run_tracked,
+};
+use ambler::num::{Method, Options};
+use ambler::viz::plot::Figure;
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct SevenLinkArgs {
+    /// A C3D walking trial with force plates (both legs' markers).
+    pub trial: PathBuf,
+    /// The body: table3 (seed 001's Table 3, the default), winter (Winter's table scaled to the
+    /// subject), or a TOML body file.
+    #[arg(long, default_value = "table3")]
+    pub body: String,
+    /// Which whole stride of the trial (0 the first), right foot strike to right foot strike.
+    #[arg(long, default_value_t = 1)]
+    pub stride: usize,
+    /// How many strides to walk (the measured one repeated).
+    #[arg(long, default_value_t = 1)]
+    pub strides: usize,
+    /// euler, rk4, dopri5 or dop853.
+    #[arg(long, default_value = "dop853")]
+    pub integrator: String,
+    /// Step of euler and rk4 [s].
+    #[arg(long, default_value_t = 1e-4)]
+    pub dt: f64,
+    /// Tolerance (relative and absolute) of dopri5 and dop853.
+    #[arg(long, default_value_t = 1e-8)]
+    pub tol: f64,
+    /// Contact stiffness per sphere [N/m] (default: the body's).
+    #[arg(long)]
+    pub k: Option<f64>,
+    /// Contact damping per sphere [N s/m] (default: the body's).
+    #[arg(long)]
+    pub c: Option<f64>,
+    /// Keep the measured ankle angles and the body's soles as they are (no fit of the feet
+    /// to the stride).
+    #[arg(long)]
+    pub no_fit: bool,
+    /// Drive the joints by torques (the prescribed run's) with PD tracking of the measured
+    /// stride, instead of prescribing them.
+    #[arg(long)]
+    pub tracked: bool,
+    /// Proportional gain of the tracking law [N m/rad].
+    #[arg(long, default_value_t = 2000.0)]
+    pub kp: f64,
+    /// Derivative gain of the tracking law [N m s/rad].
+    #[arg(long, default_value_t = 60.0)]
+    pub kd: f64,
+    /// Also find the Euler step for a ground-force accuracy: Euler at steps from 2e-3 s down,
+    /// against dop853 at tolerance 1e-10 (RMS of the total vertical force in body weights).
+    #[arg(long)]
+    pub euler_steps: bool,
+    /// Also tabulate how the contact's k and c change the vertical force.
+    #[arg(long)]
+    pub kc_table: bool,
+    /// Write every sample (time, coordinates, mass centre, forces, torques) to FILE.csv.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Draw the vertical ground force, the mass centre's path and the torques into this
+    /// folder (SVG and PNG), or one of them to FILE.svg|png (the ground force).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+}
+
+/// Samples every 2.5 ms.
+const SAMPLE_DT: f64 = 0.0025;
+
+fn options(method: &str, dt: f64, tol: f64) -> Result<Options> {
+    let Some(method) = Method::parse(method) else {
+        bail!("unknown integrator '{method}'; choose one of: euler, rk4, dopri5, dop853");
+    };
+    if !(dt.is_finite() && dt > 0.0 && dt <= SAMPLE_DT) {
+        bail!("--dt {dt} is out of range; valid: (0, {SAMPLE_DT}] s");
+    }
+    if !(tol.is_finite() && (1e-14..=1e-2).contains(&tol)) {
+        bail!("--tol {tol} is out of range; valid: 1e-14 to 1e-2");
+    }
+    Ok(Options { method, dt, rtol: tol, atol: tol, ..Options::default() })
+}
+
+fn body(a: &SevenLinkArgs, mass: f64) -> Result<SevenLinkBody> {
+    let mut b = match SevenLinkBody::builtin(&a.body) {
+        Some(mut b) => {
+            if a.body == "winter" {
+                b = SevenLinkBody::winter(mass, ambler::human::seven_link::SUBJECT_HEIGHT);
+            }
+            b.upper_body.body_mass = mass;
+            b
+        }
+        None if a.body.ends_with(".toml") => SevenLinkBody::from_toml(std::path::Path::new(&a.body))?,
+        None => bail!("--body {}: unknown body; give table3, winter or a .toml body file", a.body),
+    };
+    if let Some(k) = a.k {
+        b.contact.stiffness = k;
+    }
+    if let Some(c) = a.c {
+        b.contact.damping = c;
+    }
+    b.check()?;
+    Ok(b)
+}
+
+fn pct(t: f64, period: f64) -> f64 {
+    100.0 * t / period
+}
+
+pub fn run(a: &SevenLinkArgs) -> Result<()> {
+    check_targets([a.out.as_deref()])?;
+    let opts = options(&a.integrator, a.dt, a.tol)?;
+    if !(1..=20).contains(&a.strides) {
+        bail!("--strides {} is out of range; valid: 1 to 20", a.strides);
+    }
+    for (name, v) in [("--kp", a.kp), ("--kd", a.kd)] {
+        if !(v.is_finite() && (0.0..=1e6).contains(&v)) {
+            bail!("{name} {v} is out of range; valid: 0 to 1e6");
+        }
+    }
+    let c3d = C3d::read(&a.trial)?;
+    let settings = TrialSettings {
+        filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
+        anthro: Anthropometry::winter(),
+        mass_kg: None,
+        fz_threshold: 20.0,
+        sides: vec![Side::Left, Side::Right],
+    };
+    let mut motion = GaitMotion::from_trial(&c3d, &settings, a.stride)?;
+    let body = body(a, motion.mass_kg)?;
+    let mut sl = SevenLink::new(&body)?;
+    let fit = if a.no_fit { None } else { fit_feet(&mut sl, &mut motion) };
+    let w = sl.weight();
+    outln!(
+        "seven-link model ({}): {:.2} kg, upper body {:.2} kg; 8 sole spheres, k {} N/m, c {} N s/m, mu {}",
+        a.body,
+        sl.mass(),
+        body.upper_mass(),
+        body.contact.stiffness,
+        body.contact.damping,
+        body.contact.friction
+    );
+    outln!(
+        "trial {}: stride {} from the right foot strike at {:.3} s, {:.3} s long",
+        a.trial.display(),
+        a.stride,
+        motion.t0,
+        motion.period
+    );
+    let ev: Vec<String> =
+        motion.events.iter().map(|(n, t)| format!("{n} {:.0} %", pct(*t, motion.period))).collect();
+    outln!("  events: {}", ev.join(", "));
+    match fit {
+        Some(f) => outln!(
+            "  feet fitted to the stride: ankle offsets {:.2} and {:.2} deg, soles shifted {:.1} and {:.1} mm (left, right)",
+            f.ankle_offset[0].to_degrees(),
+            f.ankle_offset[1].to_degrees(),
+            1000.0 * f.sole_shift[0],
+            1000.0 * f.sole_shift[1]
+        ),
+        None => outln!("  feet not fitted (the measured angles as they are)"),
+    }
+    let reference = run_prescribed(&sl, &motion, opts, SAMPLE_DT, a.strides)
+        .context("the prescribed-motion run failed")?;
+    outln!("prescribed joints, base free in x and y ({}):", describe(&opts));
+    summarise(&reference, &motion, w);
+    let mut shown = reference.clone();
+    if a.tracked {
+        let gains = Gains { kp: a.kp, kd: a.kd };
+        let tracked = run_tracked(&sl, &motion, &reference, gains, opts, SAMPLE_DT, a.strides)
+            .context("the tracked run failed")?;
+        outln!("torque-driven joints, PD tracking (kp {} N m/rad, kd {} N m s/rad):", a.kp, a.kd);
+        summarise(&tracked, &motion, w);
+        let err = tracked
+            .samples
+            .iter()
+            .flat_map(|s| {
+                let (qr, _, _) = motion.eval(s.t);
+                (0..6).map(move |j| (s.q[2 + j] - qr[j]).abs())
+            })
+            .fold(0.0, f64::max);
+        let share = |f: &dyn Fn(&Sample) -> [f64; 6]| {
+            tracked.samples.iter().flat_map(f).map(|x| x * x).sum::<f64>().sqrt()
+        };
+        outln!(
+            "  largest joint tracking error {:.2} deg; feedback {:.1} % of the joint torques (RMS)",
+            err.to_degrees(),
+            100.0 * share(&|s| s.feedback) / share(&|s| s.torque)
+        );
+        shown = tracked;
+    }
+    if a.euler_steps {
+        euler_steps(&sl, &motion, w)?;
+    }
+    if a.kc_table {
+        kc_table(&sl, &motion, opts)?;
+    }
+    if let Some(out) = &a.out {
+        write_atomic(out, csv(&shown, &motion, w).as_bytes())?;
+        outln!("wrote {}", out.display());
+    }
+    if let Some(dir) = &a.plot {
+        let files = write_figures(dir, &figures(&shown, &motion, w))?;
+        outln!("wrote {} pictures into {}", files.len(), dir.display());
+    }
+    Ok(())
+}
+
+fn describe(o: &Options) -> String {
+    if o.method.is_adaptive() {
+        format!("{}, tolerance {}", o.method, o.rtol)
+    } else {
+        format!("{}, step {} s", o.method, o.dt)
+    }
+}
+
+fn summarise(r: &Run, motion: &GaitMotion, w: f64) {
+    let p = motion.period;
+    outln!(
+        "  {} steps ({} rejected), {} right-hand sides",
+        r.stats.accepted,
+        r.stats.rejected,
+        r.stats.rhs_evals
+    );
+    for (foot, name) in [(1, "right"), (0, "left")] {
+        match humps(&r.samples, foot, w) {
+            Some(h) => outln!(
+                "  {name} foot vertical force [BW]: max {:.3} at {:.0} %, min {:.3} at {:.0} %, max {:.3} at {:.0} %",
+                h.first_max.1,
+                pct(h.first_max.0, p),
+                h.minimum.1,
+                pct(h.minimum.0, p),
+                h.second_max.1,
+                pct(h.second_max.0, p)
+            ),
+            None => outln!("  {name} foot: no stance with two maxima"),
+        }
+    }
+    let arcs = com_arcs(&r.samples, 0.002);
+    let ys: Vec<f64> = r.samples.iter().map(|s| s.com[1]).collect();
+    let (lo, hi) = ys.iter().fold((f64::MAX, f64::MIN), |(a, b), &y| (a.min(y), b.max(y)));
+    let at: Vec<String> = arcs.iter().map(|(t, _)| format!("{:.0} %", pct(*t, p))).collect();
+    outln!("  mass centre: {} arcs (tops at {}), height {:.3} to {:.3} m", arcs.len(), at.join(", "), lo, hi);
+    let last = r.samples.last().map_or(0.0, |s| s.com[0] - r.samples[0].com[0]);
+    outln!("  walked {:.3} m, {:.3} m/s", last, last / r.samples.last().map_or(1.0, |s| s.t));
+    let names = ["hip", "knee", "ankle"];
+    let peaks: Vec<String> = (0..3)
+        .map(|j| {
+            let m = r.samples.iter().map(|s| s.torque[3 + j].abs()).fold(0.0, f64::max);
+            format!("{} {:.1}", names[j], m)
+        })
+        .collect();
+    outln!("  largest right-leg torques [N m]: {}", peaks.join(", "));
+    outln!("  total vertical force against the plates: RMS {:.3} BW", plate_rms_bw(&r.samples, motion, w));
+}
+
+/// Euler's step for 1 % and 5 % of body weight (RMS of the total vertical force) against
+/// dop853 at tolerance 1e-10.
+fn euler_steps(sl: &SevenLink, motion: &GaitMotion, w: f64) -> Result<()> {
+    let reference =
+        run_prescribed(sl, motion, Options { rtol: 1e-10, atol: 1e-10, ..Options::default() }, SAMPLE_DT, 1)?;
+    let fy = |r: &Run| r.samples.iter().map(|s| s.vertical() / w).collect::<Vec<f64>>();
+    let f_ref = fy(&reference);
+    outln!("Euler's step against dop853 at tolerance 1e-10 ({} steps):", reference.stats.accepted);
+    outln!("  step [s]   RMS vertical force error [BW]");
+    for dt in [2.5e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2.5e-5, 1e-5] {
+        let o = Options { method: Method::Euler, dt, max_steps: 1_000_000, ..Options::default() };
+        match run_prescribed(sl, motion, o, SAMPLE_DT, 1) {
+            Ok(r) => outln!("  {dt:<9}  {:.4}", rms_difference(&fy(&r), &f_ref)),
+            Err(e) => outln!("  {dt:<9}  fails: {e}"),
+        }
+    }
+    Ok(())
+}
+
+/// Peaks of the right foot's vertical force and the plate RMS for a few k and c.
+fn kc_table(base: &SevenLink, motion: &GaitMotion, opts: Options) -> Result<()> {
+    outln!("contact stiffness and damping (per sphere) against the vertical force [BW]:");
+    outln!("  k [N/m]   c [N s/m]  first max  minimum  second max  largest  plates RMS");
+    for k in [5e4, 2e5, 1e6] {
+        for c in [500.0, 2000.0, 5000.0] {
+            let mut sl = base.clone();
+            sl.body.contact.stiffness = k;
+            sl.body.contact.damping = c;
+            sl.ground = sl.body.ground();
+            let w = sl.weight();
+            let r = run_prescribed(&sl, motion, opts, SAMPLE_DT, 1)?;
+            let top = r.samples.iter().map(|s| s.vertical() / w).fold(0.0, f64::max);
+            let rms = plate_rms_bw(&r.samples, motion, w);
+            match humps(&r.samples, 1, w) {
+                Some(h) => outln!(
+                    "  {k:<9} {c:<9}  {:>9.3}  {:>7.3}  {:>10.3}  {top:>7.3}  {rms:>10.3}",
+                    h.first_max.1,
+                    h.minimum.1,
+                    h.second_max.1
+                ),
+                None => outln!("  {k:<9} {c:<9}  (no two-humped stance)  {top:>7.3}  {rms:>10.3}"),
+            }
+        }
+    }
+    Ok(())
+}
+
+fn csv(r: &Run, motion: &GaitMotion, w: f64) -> String {
+    let mut s = String::from(
+        "t_s,percent,x_m,y_m,hip_l_rad,knee_l_rad,ankle_l_rad,hip_r_rad,knee_r_rad,ankle_r_rad,com_x_m,com_y_m,\
+         grf_l_x_n,grf_l_y_n,grf_r_x_n,grf_r_y_n,vertical_bw,plates_bw,\
+         torque_hip_l_nm,torque_knee_l_nm,torque_ankle_l_nm,torque_hip_r_nm,torque_knee_r_nm,torque_ankle_r_nm\n",
+    );
+    let f = ambler::io::shortest;
+    for x in &r.samples {
+        let tf = x.t.rem_euclid(motion.period);
+        let mut row = vec![f(x.t), f(pct(tf, motion.period))];
+        row.extend(x.q.iter().map(|v| f(*v)));
+        row.extend(x.com.iter().map(|v| f(*v)));
+        row.extend(x.grf.iter().flatten().map(|v| f(*v)));
+        row.push(f(x.vertical() / w));
+        row.push(f(motion.plate_vertical_bw(tf)));
+        row.extend(x.torque.iter().map(|v| f(*v)));
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+fn figures(r: &Run, motion: &GaitMotion, w: f64) -> Vec<(String, Figure)> {
+    let p = motion.period;
+    let first: Vec<&Sample> = r.samples.iter().filter(|s| s.t <= p).collect();
+    let series = |f: &dyn Fn(&Sample) -> f64| first.iter().map(|s| (pct(s.t, p), f(s))).collect::<Vec<_>>();
+    let plates: Vec<(f64, f64)> =
+        motion.plate_time.iter().step_by(5).map(|t| (pct(*t, p), motion.plate_vertical_bw(*t))).collect();
+    let grf = Figure::new(
+        "Vertical ground force (seven-link model, spring-damper feet)",
+        "% gait cycle",
+        "force [body weights]",
+    )
+    .line("right foot", series(&|s| s.grf[1][1] / w), 0)
+    .line("left foot", series(&|s| s.grf[0][1] / w), 1)
+    .line("total", series(&|s| s.vertical() / w), 2)
+    .dashed("force plates (total)", plates, 3);
+    let com = Figure::new("Mass centre", "forward [m]", "height [m]").line(
+        "mass centre",
+        r.samples.iter().map(|s| (s.com[0], s.com[1])).collect(),
+        0,
+    );
+    let names = ["hip", "knee", "ankle"];
+    let mut torques = Figure::new("Driving torques, right leg", "% gait cycle", "torque [N m]");
+    for (j, n) in names.iter().enumerate() {
+        torques = torques.line(*n, series(&|s| s.torque[3 + j]), j);
+    }
+    vec![("vertical-grf".into(), grf), ("mass-centre".into(), com), ("torques".into(), torques)]
+}
