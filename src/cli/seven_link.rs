@@ -3,11 +3,6 @@
 
 use super::output::{check_targets, write_atomic};
 use super::plot::write_figures;
-use ambler::biomech::anthropometry::Anthropometry;
-use ambler::biomech::io::C3d;
-use ambler::biomech::leg2d::FilterSettings;
-use ambler::biomech::signal::PassStart;
-use ambler::biomech::trial::{Side, TrialSettings};
 use ambler::human::seven_link::{SevenLink, SevenLinkBody};
 use ambler::human::seven_link_fit::fit_feet;
 use ambler::human::seven_link_motion::GaitMotion;
@@ -132,15 +127,7 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
             bail!("{name} {v} is out of range; valid: 0 to 1e6");
         }
     }
-    let c3d = C3d::read(&a.trial)?;
-    let settings = TrialSettings {
-        filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
-        anthro: Anthropometry::winter(),
-        mass_kg: None,
-        fz_threshold: 20.0,
-        sides: vec![Side::Left, Side::Right],
-    };
-    let mut motion = GaitMotion::from_trial(&c3d, &settings, a.stride)?;
+    let mut motion = GaitMotion::from_file(&a.trial, a.stride)?;
     let body = body(a, motion.mass_kg)?;
     let mut sl = SevenLink::new(&body)?;
     let fit = if a.no_fit { None } else { fit_feet(&mut sl, &mut motion) };

@@ -226,7 +226,7 @@ impl SevenLinkBody {
             return Err(SevenLinkError::BadValue {
                 field: "upper_body.body_mass".into(),
                 value: self.upper_body.body_mass,
-                range: format!("valid: more than the legs' {legs} kg (the upper body takes the rest)"),
+                range: format!("valid: more than the legs' {legs:.3} kg (the upper body takes the rest)"),
             });
         }
         self.ground().check().map_err(|e| SevenLinkError::BadValue {

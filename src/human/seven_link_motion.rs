@@ -15,11 +15,14 @@
 //! it, is a Fourier series of `HARMONICS` harmonics (least squares on the samples), so the
 //! motion has exact rates and accelerations and repeats stride after stride.
 
+use crate::biomech::anthropometry::Anthropometry;
 use crate::biomech::error::{BiomechError, Result};
 use crate::biomech::events::{EventKind, times};
 use crate::biomech::inverse::GRAVITY;
 use crate::biomech::io::C3d;
+use crate::biomech::leg2d::FilterSettings;
 use crate::biomech::segments::{Track, axis_motion};
+use crate::biomech::signal::PassStart;
 use crate::biomech::trial::{Side, TrialSettings, c3d_inverse};
 use std::f64::consts::PI;
 
@@ -151,7 +154,24 @@ fn pelvis_angle(c3d: &C3d, settings: &TrialSettings, forward: [f64; 3], time: &[
     Ok(axis_motion(&top, &bottom).angle)
 }
 
+/// The gait lab's default settings for a C3D trial: 6 Hz zero-lag Butterworth, Winter's
+/// segments, the trial's own body mass, 20 N plate threshold, both legs.
+pub fn default_settings() -> TrialSettings {
+    TrialSettings {
+        filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
+        anthro: Anthropometry::winter(),
+        mass_kg: None,
+        fz_threshold: 20.0,
+        sides: vec![Side::Left, Side::Right],
+    }
+}
+
 impl GaitMotion {
+    /// Stride `stride` of the C3D file at `path` under [`default_settings`].
+    pub fn from_file(path: &std::path::Path, stride: usize) -> Result<GaitMotion> {
+        GaitMotion::from_trial(&C3d::read(path)?, &default_settings(), stride)
+    }
+
     /// Stride number `stride` (0 the first whole one) of a trial with both legs on plates.
     pub fn from_trial(c3d: &C3d, settings: &TrialSettings, stride: usize) -> Result<GaitMotion> {
         let settings = TrialSettings { sides: vec![Side::Left, Side::Right], ..settings.clone() };
