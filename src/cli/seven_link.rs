@@ -209,7 +209,7 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
 
 fn describe(o: &Options) -> String {
     if o.method.is_adaptive() {
-        format!("{}, tolerance {}", o.method, o.rtol)
+        format!("{}, tolerance {}", o.method, ambler::io::shortest(o.rtol))
     } else {
         format!("{}, step {} s", o.method, o.dt)
     }
