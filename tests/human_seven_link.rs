@@ -361,3 +361,35 @@ fn tracked_model_walks_the_stride() {
     let rms = plate_rms_bw(&r.samples, motion, w);
     assert!(rms < 0.4, "against the plates: RMS {rms} BW");
 }
+
+/// Bad input to `ambler seven-link`: a message naming the value, a non-zero exit, no file.
+#[test]
+fn bad_input_is_named_and_nothing_is_written() {
+    let dir = std::env::temp_dir().join(format!("ambler-seven-link-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let trial = repo().join("data/gaitalytics_treadmill_c3d/treadmill_events.c3d");
+    let trial = trial.to_str().unwrap();
+    let out = dir.join("run.csv");
+    let out = out.to_str().unwrap();
+    let cases: [(&[&str], &str); 8] = [
+        (&["--k", "0"], "contact.stiffness = 0"),
+        (&["--c", "nan"], "contact.damping = NaN"),
+        (&["--dt", "0"], "--dt 0 is out of range"),
+        (&["--integrator", "rk45"], "unknown integrator 'rk45'"),
+        (&["--strides", "0"], "--strides 0 is out of range"),
+        (&["--stride", "40"], "stride 40 asked for"),
+        (&["--body", "tall"], "--body tall: unknown body"),
+        (&["--kp", "-1"], "--kp -1 is out of range"),
+    ];
+    for (args, says) in cases {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_ambler"))
+            .args(["seven-link", trial, "--out", out])
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(says), "{args:?}: {err}");
+        assert!(!std::path::Path::new(out).exists(), "{args:?} wrote {out}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -33,16 +33,16 @@ pub struct SevenLinkArgs {
     #[arg(long, default_value = "dop853")]
     pub integrator: String,
     /// Step of euler and rk4 [s].
-    #[arg(long, default_value_t = 1e-4)]
+    #[arg(long, default_value_t = 1e-4, allow_negative_numbers = true)]
     pub dt: f64,
     /// Tolerance (relative and absolute) of dopri5 and dop853.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     pub tol: f64,
     /// Contact stiffness per sphere [N/m] (default: the body's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub k: Option<f64>,
     /// Contact damping per sphere [N s/m] (default: the body's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub c: Option<f64>,
     /// Keep the measured ankle angles and the body's soles as they are (no fit of the feet
     /// to the stride).
@@ -53,10 +53,10 @@ pub struct SevenLinkArgs {
     #[arg(long)]
     pub tracked: bool,
     /// Proportional gain of the tracking law [N m/rad].
-    #[arg(long, default_value_t = 2000.0)]
+    #[arg(long, default_value_t = 2000.0, allow_negative_numbers = true)]
     pub kp: f64,
     /// Derivative gain of the tracking law [N m s/rad].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
     pub kd: f64,
     /// Also find the Euler step for a ground-force accuracy: Euler at steps from 2e-3 s down,
     /// against dop853 at tolerance 1e-10 (RMS of the total vertical force in body weights).
