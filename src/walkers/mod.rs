@@ -11,6 +11,7 @@ mod reaction;
 mod rimless;
 mod simplest;
 pub mod simplest_pump;
+mod slip_run;
 mod walker;
 mod walker_file;
 
@@ -23,6 +24,7 @@ pub use params::{ParamKind, ParamSpec, Params};
 pub use reaction::{ground_reaction, slope_components};
 pub use rimless::RimlessWheel;
 pub use simplest::{GARCIA_LONG_0009, GARCIA_SHORT_0009, ImpactMargins, SimplestWalker};
+pub use slip_run::SlipRunner;
 pub use walker::{Joint, SCALED, SI, Units, Walker};
 pub use walker_file::{HipLaw, Validity, WalkerFile};
 
@@ -68,6 +70,13 @@ pub const MODELS: &[ModelInfo] = &[
         units: "SI",
         specs: compass::SPECS_HUSSAIN,
     },
+    ModelInfo {
+        name: "slip-run",
+        title: "spring-mass running: a point mass bouncing on a massless spring leg",
+        source: "Seyfarth, Geyer, Guenther & Blickhan 2002, J. Biomech. 35:649-655",
+        units: "SI",
+        specs: slip_run::SPECS,
+    },
 ];
 
 /// The model called `name`, or an error that lists the known ones.
@@ -93,6 +102,7 @@ pub enum AnyWalker {
     Rimless(RimlessWheel),
     Simplest(SimplestWalker),
     Compass(CompassGait),
+    SlipRun(SlipRunner),
     /// Walkers from files, by state dimension.
     Mech4(MechWalker<4>),
     Mech6(MechWalker<6>),
@@ -119,6 +129,7 @@ pub fn build_with(info: &'static ModelInfo, params: Params) -> Result<AnyWalker>
     Ok(match info.name {
         "rimless" => AnyWalker::Rimless(RimlessWheel::new(params)?),
         "simplest" => AnyWalker::Simplest(SimplestWalker::new(params)?),
+        "slip-run" => AnyWalker::SlipRun(SlipRunner::new(params)?),
         _ => AnyWalker::Compass(CompassGait::new(info.name, params)?),
     })
 }
@@ -131,6 +142,7 @@ macro_rules! with_walker {
             $crate::walkers::AnyWalker::Rimless($w) => $body,
             $crate::walkers::AnyWalker::Simplest($w) => $body,
             $crate::walkers::AnyWalker::Compass($w) => $body,
+            $crate::walkers::AnyWalker::SlipRun($w) => $body,
             $crate::walkers::AnyWalker::Mech4($w) => $body,
             $crate::walkers::AnyWalker::Mech6($w) => $body,
             $crate::walkers::AnyWalker::Mech8($w) => $body,

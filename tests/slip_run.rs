@@ -1,0 +1,159 @@
+//! Spring-mass running against its invariants (energy, the symmetry of stance at a fixed
+//! point, the exact Jacobian) and against Seyfarth, Geyer, Günther and Blickhan (2002).
+
+use ambler::gait::{StrideMap, find_gaits};
+use ambler::hybrid::{HybridModel, simulate};
+use ambler::num::Options;
+use ambler::walkers::{AnyWalker, SlipRunner, Walker, build};
+
+fn runner(assignments: &[&str]) -> SlipRunner {
+    let a: Vec<String> = assignments.iter().map(|s| s.to_string()).collect();
+    match build("slip-run", &a).unwrap() {
+        AnyWalker::SlipRun(w) => w,
+        other => panic!("slip-run built {other:?}"),
+    }
+}
+
+fn tight() -> Options {
+    Options { rtol: 1e-12, atol: 1e-12, ..Options::default() }
+}
+
+/// The stable gait, if the runner has one.
+fn stable_gait(w: &SlipRunner) -> Option<[f64; 5]> {
+    find_gaits(w, Options::default()).gaits.into_iter().find(|g| g.stable).map(|g| g.fixed_point.state)
+}
+
+#[test]
+fn seyfarth_default_runs_stably_with_one_nonzero_multiplier() {
+    let w = runner(&[]);
+    let s = find_gaits(&w, Options::default());
+    let stable: Vec<_> = s.gaits.iter().filter(|g| g.stable).collect();
+    assert_eq!(
+        stable.len(),
+        1,
+        "{:?} {:?}",
+        s.gaits.iter().map(|g| g.fixed_point.state).collect::<Vec<_>>(),
+        s.failures
+    );
+    let g = stable[0];
+    let x = g.fixed_point.state;
+    // on the section: at rest vertically, on the energy surface, above the touch-down height
+    assert!(x[3].abs() < 1e-9 && x[4] == 0.0);
+    assert!(x[1] > w.touchdown_height());
+    assert!((x[2] - w.apex_speed(x[1])).abs() < 1e-12);
+    // the apex map's slope is the one multiplier that is not zero
+    let mut mags: Vec<f64> = g.modes.iter().map(|m| m.value.norm()).collect();
+    mags.sort_by(|a, b| b.partial_cmp(a).unwrap());
+    assert!(mags[0] > 1e-3 && mags[0] < 1.0, "{mags:?}");
+    assert!(mags[1..].iter().all(|m| *m < 1e-8), "{mags:?}");
+    // a forward speed near the 5 m/s of the energy
+    assert!(g.speed > 4.0 && g.speed < 5.5, "{}", g.speed);
+}
+
+#[test]
+fn exact_jacobian_matches_finite_differences() {
+    let w = runner(&[]);
+    let x = stable_gait(&w).expect("a stable gait");
+    let mut map = StrideMap::new(&w, tight());
+    let exact = map.stride_with_jacobian(&x).unwrap().jacobian.unwrap();
+    let fd = map.jacobian_fd(&x, 1e-5).unwrap();
+    for i in 0..5 {
+        for j in 0..5 {
+            assert!((exact[i][j] - fd[i][j]).abs() < 1e-6, "[{i}][{j}] {} vs {}", exact[i][j], fd[i][j]);
+        }
+    }
+    // away from the fixed point too
+    let y = [x[0] + 0.05, x[1] + 0.01, w.apex_speed(x[1] + 0.01), 0.0, 0.0];
+    let exact = map.stride_with_jacobian(&y).unwrap().jacobian.unwrap();
+    let fd = map.jacobian_fd(&y, 1e-5).unwrap();
+    for i in 0..5 {
+        for j in 0..5 {
+            assert!((exact[i][j] - fd[i][j]).abs() < 1e-6, "[{i}][{j}] {} vs {}", exact[i][j], fd[i][j]);
+        }
+    }
+}
+
+#[test]
+fn energy_is_conserved_to_1e_10() {
+    let w = runner(&[]);
+    let x0 = w.apex_state(0.3, 1.02);
+    let e0 = w.energy(0, &x0);
+    let run = simulate(&w, tight(), &x0, 10, w.step_time_limit(), Some(1e-3));
+    assert!(run.outcome.is_completed(), "{}", run.outcome);
+    let worst =
+        run.samples.iter().map(|(_, s)| ((w.energy(s.mode, &s.state) - e0) / e0).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-10, "relative energy drift {worst:e}");
+    // in every mode: flight, stance (spring energy) and flight again
+    for mode in 0..3 {
+        assert!(run.samples.iter().any(|(_, s)| s.mode == mode));
+    }
+}
+
+#[test]
+fn stance_is_symmetric_about_mid_stance_at_the_fixed_point() {
+    let w = runner(&[]);
+    let x = stable_gait(&w).expect("a stable gait");
+    let run = simulate(&w, tight(), &x, 1, w.step_time_limit(), Some(10.0));
+    assert!(run.outcome.is_completed(), "{}", run.outcome);
+    let first = |mode: usize| run.samples.iter().map(|(_, s)| s).find(|s| s.mode == mode).unwrap().clone();
+    let td = first(1); // just after touch-down
+    let lo = first(2); // just after lift-off
+    let l = w.l0 * w.alpha.cos();
+    assert!((td.state[0] + l).abs() < 1e-12);
+    // the lift-off mirrors the touch-down: x -> -x, vy -> -vy
+    assert!((lo.state[0] - l).abs() < 1e-8, "{} vs {l}", lo.state[0]);
+    assert!((lo.state[1] - td.state[1]).abs() < 1e-8);
+    assert!((lo.state[2] - td.state[2]).abs() < 1e-8);
+    assert!((lo.state[3] + td.state[3]).abs() < 1e-8);
+    // and the apex returns to the same height and position
+    let next = run.steps[0].post_impact;
+    assert!((next[0] - x[0]).abs() < 1e-8 && (next[1] - x[1]).abs() < 1e-8);
+}
+
+#[test]
+fn leg_force_is_zero_at_touch_down_and_lift_off_and_positive_between() {
+    let w = runner(&[]);
+    let x = stable_gait(&w).expect("a stable gait");
+    let run = simulate(&w, tight(), &x, 1, w.step_time_limit(), Some(1e-3));
+    let stance: Vec<f64> =
+        run.samples.iter().filter(|(_, s)| s.mode == 1).map(|(_, s)| w.leg_force(1, &s.state)).collect();
+    assert!(stance.len() > 10);
+    assert!(stance.first().unwrap().abs() < 1e-6 && stance.last().unwrap().abs() < 1e-6);
+    assert!(stance[1..stance.len() - 1].iter().all(|f| *f > 0.0));
+    // the peak leg force of running at 5 m/s is a few body weights
+    let peak = stance.iter().cloned().fold(0.0, f64::max) / w.weight();
+    assert!(peak > 1.5 && peak < 4.0, "{peak}");
+}
+
+/// The angles of attack [deg] on a grid of 0.25 deg at which the runner has a stable gait.
+fn stable_angles(k: f64) -> Vec<f64> {
+    (0..=80)
+        .map(|i| 60.0 + 0.25 * i as f64)
+        .filter(|a| stable_gait(&runner(&[&format!("k={k}"), &format!("alpha={a}deg")])).is_some())
+        .collect()
+}
+
+#[test]
+fn stable_angles_of_attack_at_20_kn_per_m() {
+    let angles = stable_angles(20000.0);
+    eprintln!("stable angles at k = 20 kN/m: {angles:?}");
+    assert!(!angles.is_empty());
+}
+
+#[test]
+fn bad_parameters_are_refused_by_name() {
+    let e = build("slip-run", &["k=-5".to_string()]).unwrap_err().to_string();
+    assert!(e.contains('k') && e.contains("-5"), "{e}");
+    let e = build("slip-run", &["alpha=95deg".to_string()]).unwrap_err().to_string();
+    assert!(e.contains("alpha"), "{e}");
+}
+
+#[test]
+fn energy_below_the_touch_down_height_falls() {
+    // all the energy in height below the touch-down height: the leg never lands
+    let w = runner(&["speed=0.1", "alpha=80deg"]);
+    let x0 = w.apex_state(0.0, 0.99);
+    let run = simulate(&w, Options::default(), &x0, 1, w.step_time_limit(), None);
+    assert!(!run.outcome.is_completed(), "{}", run.outcome);
+    let _ = w.name();
+}
