@@ -49,6 +49,9 @@ pub enum Command {
     /// Gaits over a grid of two parameters (McGeer 1991 Fig. 14): speed, period and start
     /// angle of each gait, and where the impulse is not physical.
     Contour(super::contour::ContourArgs),
+    /// Stability over a grid of two parameters (Seyfarth et al. 2002 Fig. 3): the largest
+    /// multiplier of the most stable gait in each cell.
+    Stability(super::stability::StabilityArgs),
     /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
     Gait(super::gait::GaitArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.

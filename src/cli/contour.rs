@@ -43,7 +43,12 @@ pub struct ContourArgs {
 }
 
 /// `NAME:LO:HI` for the walker, each end checked against the parameter's range.
-fn parse_axis<const N: usize, W: Walker<N>>(w: &W, flag: &str, text: &str, cells: usize) -> Result<GridAxis> {
+pub(super) fn parse_axis<const N: usize, W: Walker<N>>(
+    w: &W,
+    flag: &str,
+    text: &str,
+    cells: usize,
+) -> Result<GridAxis> {
     let parts: Vec<&str> = text.split(':').collect();
     let [name, lo, hi] = parts[..] else {
         bail!("--{flag} '{text}' is not NAME:LO:HI (e.g. pushoff:0.005:0.05)");
@@ -110,7 +115,7 @@ fn quantities<const N: usize, W: Walker<N>>(w: &W) -> [Quantity<N>; 3] {
 const LABEL_CHARS: usize = 64;
 
 /// The axis's parameter with its unit, `pushoff_work [M g l]`.
-fn axis_name<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
+pub(super) fn axis_name<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
     let unit = w.params().specs.iter().find(|s| s.name == a.param).map_or("", |s| s.unit);
     if unit.is_empty() || unit == "1" { a.param.clone() } else { format!("{} [{unit}]", a.param) }
 }
@@ -118,7 +123,7 @@ fn axis_name<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
 /// The plot's axis label: the name with its unit and the description up to its first `(`
 /// or `,`, as in `pushoff_work [M g l]: work of the push-off per step`; the name and unit
 /// alone when that would not fit.
-fn axis_label<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
+pub(super) fn axis_label<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
     let name = axis_name(w, a);
     let desc = w.params().specs.iter().find(|s| s.name == a.param).map_or("", |s| s.description);
     let short = desc.split(['(', ',']).next().unwrap_or("").trim();

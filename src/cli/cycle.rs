@@ -136,14 +136,14 @@ fn report<const N: usize, W: Walker<N>>(
         outln!();
         let title = if g.name == ambler::gait::ONLY_GAIT { the_gait(&g.name) } else { gait_label(&g.name) };
         outln!("{title}: {}", if g.stable { "stable" } else { "unstable" });
-        outln!("  start of step (just after heel strike):");
+        outln!("  start of step (just after {}):", w.section());
         for i in 0..N {
             outln!("    {:<14} {:>18}  {}", names[i], num(g.fixed_point.state[i]), units[i]);
         }
         outln!("  step period      {:>18}  {}", num(g.period), u.time);
         outln!("  step length      {:>18}  {}", num(g.step_length), u.length);
         outln!("  speed            {:>18}  {}/{}", num(g.speed), u.length, u.time);
-        outln!("  collision loss   {:>18}  {} per step (heel strike)", num(g.collision_loss), u.energy);
+        outln!("  collision loss   {:>18}  {} per step ({})", num(g.collision_loss), u.energy, w.section());
         if g.switch_loss != 0.0 {
             outln!(
                 "  impact loss      {:>18}  {} per step ({})",
@@ -238,7 +238,7 @@ fn no_gait_reason<const N: usize, W: Walker<N>>(w: &W, failures: &[String]) -> S
         let y: [f64; N] = std::array::from_fn(|i| x[i] * 1.1 + 0.01);
         w.impulse_work(x) != 0.0 || w.swing_work(x, &y) != 0.0
     });
-    if w.slope() <= 0.0 && !powered {
+    if w.slope() <= 0.0 && !powered && !w.conservative() {
         why.push_str(&format!(
             "the slope {} rad is not downhill, and a passive walker loses energy at every heel strike with none to replace it",
             w.slope()

@@ -24,6 +24,7 @@ mod progress;
 mod report;
 mod roughness;
 mod simulate;
+mod stability;
 mod start;
 mod sweep;
 mod terrain;
@@ -47,6 +48,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bifurcation(a) => bifurcation::run(&a),
         Command::Basin(a) => basin::run(&a),
         Command::Contour(a) => contour::run(&a),
+        Command::Stability(a) => stability::run(&a),
         Command::Passage(a) => passage::run(&a),
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),

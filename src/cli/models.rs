@@ -43,7 +43,10 @@ pub fn show(name: &str) -> Result<()> {
     let walker = super::build_walker(name, &[])?;
     ambler::with_walker!(&walker, w => {
         let (names, units) = (ambler::walkers::Walker::state_names(w), ambler::walkers::Walker::state_units(w));
-        outln!("\nstate (just after heel strike; --from, --perturb and --x/--y take these names):");
+        outln!(
+            "\nstate (just after {}; --from, --perturb and --x/--y take these names):",
+            ambler::walkers::Walker::section(w)
+        );
         for (n, u) in names.iter().zip(units) {
             outln!("  {n:<14} {u}");
         }

@@ -161,8 +161,9 @@ fn gaits_section<const N: usize, W: Walker<N>>(w: &W, gaits: &[Gait<N>]) -> Sect
             .map(|i| vec![names[i].to_string(), num(g.fixed_point.state[i]), units[i].to_string()])
             .collect();
         html.push_str(&format!(
-            "<h3>{}: state just after heel strike</h3>",
-            html_escape(&capitalise(&gait_label(&g.name)))
+            "<h3>{}: state just after {}</h3>",
+            html_escape(&capitalise(&gait_label(&g.name))),
+            w.section()
         ));
         html.push_str(&table_html(&["variable", "value", "unit"], &state));
         let mut hdr = vec!["multiplier".to_string(), "|multiplier|".to_string()];

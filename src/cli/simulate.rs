@@ -349,7 +349,7 @@ fn report<const N: usize, W: Walker<N>>(w: &W, options: Options, a: &SimulateArg
             num(s.last_period),
             u.time
         );
-        outln!("state after the last heel strike:");
+        outln!("state after the last {}:", w.section());
         for i in 0..N {
             outln!("  {:<14} {:>18}  {}", names[i], num(s.last_state[i]), units[i]);
         }

@@ -14,6 +14,7 @@ mod names;
 mod newton;
 mod rough_stride;
 mod scaling;
+mod stability_map;
 mod stride;
 pub mod terrain;
 
@@ -37,5 +38,6 @@ pub use names::{ONLY_GAIT, gait_label, the_gait, the_gait_capitalised};
 pub use newton::{FixedPoint, NewtonOptions, fixed_point};
 pub use rough_stride::{RoughStride, SLOPE, check_tiltable, fall_cause};
 pub use scaling::{PowerLaw, fit_power_law};
+pub use stability_map::{StabilityCell, StabilityMap, stability_map};
 pub use stride::{Stride, StrideFailure, StrideMap};
 pub use terrain::{Nodes, Roughness, Terrain};

@@ -291,6 +291,12 @@ impl Walker<5> for SlipRunner {
         let length = if mode == 1 { x[0].hypot(x[1]) } else { self.l0 };
         vec![self.leg_force(mode, x), length]
     }
+    fn section(&self) -> &'static str {
+        "apex"
+    }
+    fn conservative(&self) -> bool {
+        true
+    }
     fn gait_names(&self, count: usize) -> Vec<String> {
         match count {
             1 => vec!["running".into()],

@@ -67,6 +67,16 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     fn swing_work(&self, _start: &[f64; N], _pre: &[f64; N]) -> f64 {
         0.0
     }
+    /// The event that ends a stride, where the Poincaré section lies: a walker's heel strike,
+    /// a runner's apex. Outputs name the start-of-step state after it.
+    fn section(&self) -> &'static str {
+        "heel strike"
+    }
+    /// Whether the walker keeps its energy through the whole stride, the section included (a
+    /// runner on springs), so that it needs no slope or actuator to keep going.
+    fn conservative(&self) -> bool {
+        false
+    }
     /// Radius of the feet (0 for point feet).
     fn foot_radius(&self) -> f64 {
         0.0
