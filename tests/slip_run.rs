@@ -1,7 +1,7 @@
 //! Spring-mass running against its invariants (energy, the symmetry of stance at a fixed
 //! point, the exact Jacobian) and against Seyfarth, Geyer, Günther and Blickhan (2002).
 
-use ambler::gait::{StrideMap, find_gaits};
+use ambler::gait::{GridAxis, StrideMap, find_gaits, stability_map};
 use ambler::hybrid::{HybridModel, simulate};
 use ambler::num::Options;
 use ambler::walkers::{AnyWalker, SlipRunner, Walker, build};
@@ -135,9 +135,38 @@ fn stable_angles(k: f64) -> Vec<f64> {
 
 #[test]
 fn stable_angles_of_attack_at_20_kn_per_m() {
+    // Seyfarth et al. 2002, J. Biomech. 35:649, Fig. 3 (m = 80 kg, l0 = 1 m, 5 m/s from an
+    // apex at 1 m): at k = 20 kN/m running is self-stable for angles of attack of about 67 to
+    // 70 deg, read off the figure; Ambler finds 66.5 to 68.75 deg on a 0.25 deg grid, the
+    // upper edge a period doubling at 68.85 deg (`ambler sweep slip-run --param alpha`).
     let angles = stable_angles(20000.0);
-    eprintln!("stable angles at k = 20 kN/m: {angles:?}");
-    assert!(!angles.is_empty());
+    let (lo, hi) = (angles[0], *angles.last().unwrap());
+    assert!((66.0..=67.5).contains(&lo) && (68.5..=70.0).contains(&hi), "{angles:?}");
+    // one band, no holes
+    assert_eq!(angles.len(), ((hi - lo) / 0.25).round() as usize + 1, "{angles:?}");
+    // stiffer legs run stably at steeper angles (the band of Fig. 3 rises to the right)
+    let stiff = stable_angles(30000.0);
+    assert!(stiff[0] > lo && *stiff.last().unwrap() > hi, "{stiff:?}");
+}
+
+#[test]
+fn stability_map_agrees_with_the_gait_search() {
+    let w = runner(&[]);
+    let alpha = GridAxis { param: "alpha".into(), lo: 66f64.to_radians(), hi: 70f64.to_radians(), cells: 5 };
+    let k = GridAxis { param: "k".into(), lo: 15000.0, hi: 25000.0, cells: 3 };
+    let map = stability_map(&w, &alpha, &k, Options::default()).unwrap();
+    assert_eq!(map.cells.len(), 15);
+    // the middle cell is the default runner: 68 deg, 20 kN/m
+    let c = &map.cells[5 + 2];
+    assert!((c.x - 68f64.to_radians()).abs() < 1e-15 && c.y == 20000.0);
+    let g = find_gaits(&w, Options::default()).gaits.into_iter().find(|g| g.stable).unwrap();
+    let radius = g.modes.iter().map(|m| m.value.norm()).fold(0.0, f64::max);
+    assert!((c.radius().unwrap() - radius).abs() < 1e-8, "{:?} vs {radius}", c.radius());
+    // 70 deg at 20 kN/m is past the period doubling: only unstable gaits
+    assert!(map.cells[5 + 4].radius().is_some_and(|r| r > 1.0));
+    // the same parameter on both axes is refused
+    let e = stability_map(&w, &k, &k, Options::default()).unwrap_err().to_string();
+    assert!(e.contains("both 'k'"), "{e}");
 }
 
 #[test]

@@ -94,11 +94,8 @@ pub const SPECS: &[ParamSpec] = &[
 ];
 
 /// The ground under the body: a run that reaches it has fallen.
-const GROUND: Guard = Guard {
-    name: "fell: the body reached the ground",
-    direction: Direction::Falling,
-    effect: GuardEffect::Fall,
-};
+const GROUND: Guard =
+    Guard { name: "the body reached the ground", direction: Direction::Falling, effect: GuardEffect::Fall };
 
 const FLIGHT_DOWN: &[Guard] = &[
     Guard { name: "touch-down", direction: Direction::Falling, effect: GuardEffect::Switch { to: 1 } },
@@ -268,6 +265,19 @@ impl Walker<5> for SlipRunner {
         // a fall from the highest apex to the ground and a stance of many spring periods
         let hi = self.energy_per_mass / self.g;
         2.0 * (2.0 * hi.max(self.l0) / self.g).sqrt() + 20.0 * (self.m / self.k).sqrt()
+    }
+    /// On the section the body is at rest vertically, has the speed the energy leaves it at
+    /// its height, and has run no distance yet, unless given.
+    fn complete_on_section(&self, x: &mut [f64; 5], given: &[bool; 5]) {
+        if !given[3] {
+            x[3] = 0.0;
+        }
+        if !given[2] {
+            x[2] = (2.0 * (self.energy_per_mass - self.g * x[1]) - x[3] * x[3]).max(0.0).sqrt();
+        }
+        if !given[4] {
+            x[4] = 0.0;
+        }
     }
     fn mass_points<D: Real>(&self, x: &[D; 5]) -> Vec<(f64, [D; 2])> {
         vec![(self.m, [x[0], x[1]])]
