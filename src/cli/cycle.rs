@@ -36,7 +36,8 @@ pub fn gait_figures<const N: usize, W: Walker<N>>(
         let traj = simulate(w, options, &g.fixed_point.state, PLOT_STEPS, w.step_time_limit(), Some(dt));
         let tl = timeline(w, &traj);
         let mut angles = angles_figure(w, &tl);
-        angles.title = format!("{}: {}, angles over {PLOT_STEPS} steps", w.name(), gait_label(&g.name));
+        let what = if w.state_units()[0] == "rad" { "angles" } else { "positions" };
+        angles.title = format!("{}: {}, {what} over {PLOT_STEPS} steps", w.name(), gait_label(&g.name));
         let mut phase = phase_figure(w, &tl);
         phase.title = format!("{}: {}, phase portrait", w.name(), gait_label(&g.name));
         figs.push((format!("{}-angles", g.name), angles));

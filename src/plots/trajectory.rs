@@ -4,12 +4,13 @@ use super::timeline::Timeline;
 use crate::viz::{Figure, LineStyle, Series};
 use crate::walkers::{Walker, ground_reaction, slope_components};
 
-/// Indices of the angle variables (unit `rad`) and of their rates (`NAME_dot`), if any.
+/// Indices of the coordinates (the variables in the unit of the first, `rad` for the walkers'
+/// angles, `m` for a runner's positions) and of their rates (`NAME_dot`), if any.
 fn angle_pairs<const N: usize, W: Walker<N>>(w: &W) -> Vec<(usize, Option<usize>)> {
     let names = w.state_names();
     let units = w.state_units();
     (0..N)
-        .filter(|&i| units[i] == "rad")
+        .filter(|&i| units[i] == units[0])
         .map(|i| (i, names.iter().position(|n| *n == format!("{}_dot", names[i]))))
         .collect()
 }
@@ -32,10 +33,12 @@ fn with_strikes<const N: usize>(mut fig: Figure, tl: &Timeline<N>) -> Figure {
 /// Each angle against time, heel strikes marked (seed 000 Fig. 4; McGeer 1990 Fig. 2).
 pub fn angles_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Figure {
     let u = w.units();
+    let unit = w.state_units()[0];
+    let what = if unit == "rad" { "angle" } else { "position" };
     let mut fig = Figure::new(
-        format!("{}: angles over {} steps", w.name(), tl.strikes.len()),
+        format!("{}: {what}s over {} steps", w.name(), tl.strikes.len()),
         format!("time [{}]", u.time),
-        "angle [rad]",
+        format!("{what} [{unit}]"),
     );
     for (i, _) in angle_pairs(w) {
         let pts = split_at_strikes(tl, |_, x| x[i]);
@@ -69,10 +72,11 @@ pub fn phase_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Fi
     let pairs: Vec<(usize, usize)> =
         angle_pairs(w).into_iter().filter_map(|(i, r)| r.map(|r| (i, r))).collect();
     let rate_unit = pairs.first().map_or("rad/s", |p| units[p.1]);
+    let (what, rate) = if units[0] == "rad" { ("angle", "angular rate") } else { ("position", "velocity") };
     let mut fig = Figure::new(
         format!("{}: phase portrait", w.name()),
-        "angle [rad]",
-        format!("angular rate [{rate_unit}]"),
+        format!("{what} [{}]", units[0]),
+        format!("{rate} [{rate_unit}]"),
     );
     for (i, r) in pairs {
         let mut pts = Vec::new();

@@ -3,7 +3,7 @@
 //! and Blickhan (2002), "A movement criterion for running", J. Biomech. 35:649-655.
 //!
 //! A point mass `m` on a massless spring leg of rest length `l0` and stiffness `k`. State
-//! `(x, y, vx, vy, s)`: the body's position relative to the last foot contact point, its
+//! `(x, y, vx, vy, s)` (named `x, y, x_dot, y_dot, s`): the body's position relative to the last foot contact point, its
 //! velocity, and the distance `s` run since the last apex (`s' = vx`). A stride runs from one
 //! apex to the next:
 //! - **flight** (mode 0, falling from the apex): `x'' = 0`, `y'' = -g`;
@@ -227,7 +227,7 @@ impl Walker<5> for SlipRunner {
         SI
     }
     fn state_names(&self) -> [&'static str; 5] {
-        ["x", "y", "vx", "vy", "s"]
+        ["x", "y", "x_dot", "y_dot", "s"]
     }
     fn state_units(&self) -> [&'static str; 5] {
         ["m", "m", "m/s", "m/s", "m"]
