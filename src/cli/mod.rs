@@ -26,6 +26,7 @@ mod report;
 mod roughness;
 mod seven_link;
 mod simulate;
+mod stability;
 mod start;
 mod sweep;
 mod terrain;
@@ -49,6 +50,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bifurcation(a) => bifurcation::run(&a),
         Command::Basin(a) => basin::run(&a),
         Command::Contour(a) => contour::run(&a),
+        Command::Stability(a) => stability::run(&a),
         Command::Passage(a) => passage::run(&a),
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),
