@@ -14,6 +14,7 @@ pub mod mech;
 pub mod num;
 pub mod plots;
 pub mod real;
+pub mod vision;
 pub mod viz;
 pub mod walkers;
 

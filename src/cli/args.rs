@@ -51,6 +51,12 @@ pub enum Command {
     Contour(super::contour::ContourArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
+    /// Film a walker's gait with coloured markers: frames (PNG folder, GIF or video) with a
+    /// camera's faults, and the truth.
+    Render(super::render::RenderArgs),
+    /// Track coloured markers through frames: angles, rates, accelerations, and the model
+    /// set against them.
+    Track(super::track::TrackArgs),
     /// Step-to-step control of a gait by one input (any parameter, changed between steps):
     /// discrete LQR, or footfall control onto footholds.
     Control {

@@ -12,10 +12,13 @@ mod models;
 mod output;
 mod plot;
 mod progress;
+mod render;
 mod report;
 mod simulate;
 mod start;
 mod sweep;
+mod track;
+mod track_plot;
 
 pub use args::{AnimateArgs, Cli, Command, ReportArgs, RunArgs, SimulateArgs, WalkerArgs};
 
@@ -35,6 +38,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bifurcation(a) => bifurcation::run(&a),
         Command::Basin(a) => basin::run(&a),
         Command::Contour(a) => contour::run(&a),
+        Command::Render(a) => render::run(&a),
+        Command::Track(a) => track::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

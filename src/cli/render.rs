@@ -1,0 +1,210 @@
+//! `ambler render MODEL --markers SET.toml --out DIR|FILE.gif|FILE.mp4`: the synthetic camera,
+//! a walker's gait drawn as frames with coloured markers and a camera's faults, with the truth.
+
+use super::output::write_atomic;
+use super::{WalkerArgs, integrator_options};
+use ambler::vision::csv::truth_csv;
+use ambler::vision::encode::{gif_bytes, png_frames};
+use ambler::vision::ffmpeg::write_video;
+use ambler::vision::{Faults, MarkerSet, Motion, RenderOptions, Rendered, render};
+use ambler::walkers::{Walker, build};
+use ambler::with_walker;
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// `ambler render` options.
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// Model name (see `ambler models`).
+    pub model: String,
+    /// Set a parameter, `NAME=VALUE`. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// The marker set (TOML): where each marker sits on the walker, its colour, the camera's
+    /// scale and origin.
+    #[arg(long)]
+    pub markers: PathBuf,
+    /// A folder of PNG frames, FILE.gif, or a video file (FILE.mp4, .mkv, .avi, .mov; needs ffmpeg).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Steps of the gait to film.
+    #[arg(long, default_value_t = 3)]
+    pub steps: usize,
+    /// Frames per second.
+    #[arg(long, default_value_t = 60.0)]
+    pub fps: f64,
+    /// Sensor noise: standard deviation per channel [grey levels, 0-100].
+    #[arg(long, default_value_t = 0.0)]
+    pub noise: f64,
+    /// Motion blur: exposure as a fraction of the frame interval [0-1].
+    #[arg(long, default_value_t = 0.0)]
+    pub blur: f64,
+    /// Uneven lighting: the fraction the gain falls across the picture [0-0.9].
+    #[arg(long, default_value_t = 0.0)]
+    pub light: f64,
+    /// Compress every frame as JPEG at this quality [1-100].
+    #[arg(long)]
+    pub jpeg: Option<u8>,
+    /// Add a distractor of a marker's colour outside that marker's zones.
+    #[arg(long)]
+    pub distractor: bool,
+    /// Seed of the noise.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write the truth (markers' pixels, angles and rates per frame) as CSV here.
+    #[arg(long)]
+    pub truth: Option<PathBuf>,
+}
+
+enum Target {
+    Folder,
+    Gif,
+    Video,
+}
+
+fn target(out: &Path) -> Result<Target> {
+    match out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        None => Ok(Target::Folder),
+        Some("gif") => Ok(Target::Gif),
+        Some("mp4" | "mkv" | "avi" | "mov" | "webm") => Ok(Target::Video),
+        Some(other) => bail!(
+            "--out {}: '.{other}' is not a frame format; give a folder (PNG frames), FILE.gif or FILE.mp4",
+            out.display()
+        ),
+    }
+}
+
+pub fn run(a: &RenderArgs) -> Result<()> {
+    if a.steps == 0 || a.steps > 1000 {
+        bail!("--steps {} is outside its valid range [1, 1000]", a.steps);
+    }
+    if !(a.fps.is_finite() && a.fps > 0.0 && a.fps <= 1000.0) {
+        bail!("--fps {} is outside its valid range (0, 1000]", a.fps);
+    }
+    let kind = target(&a.out)?;
+    if matches!(kind, Target::Video) && !ambler::vision::ffmpeg::available() {
+        bail!("--out {}: video files are written by the ffmpeg program, which is not installed; install it (Debian/Ubuntu: apt-get install ffmpeg) or write a folder of PNG frames or a .gif", a.out.display());
+    }
+    let set = MarkerSet::load(&a.markers)?;
+    let walker = build(&a.model, &a.set)?;
+    let faults = Faults { noise: a.noise, blur: a.blur, light: a.light, jpeg: a.jpeg, distractor: a.distractor, seed: a.seed };
+    let opts = RenderOptions { fps: a.fps, faults, ..RenderOptions::default() };
+    let (name, rendered) = with_walker!(&walker, w => film(w, &set, a, &opts))?;
+    write_frames(&kind, &a.out, &rendered)?;
+    if let Some(p) = &a.truth {
+        write_atomic(p, truth_csv(&rendered, &set).as_bytes())?;
+    }
+    let first = &rendered.frames[0];
+    println!(
+        "{name}: {} steps of the gait, {} frames {}x{} at {} fps",
+        a.steps,
+        rendered.frames.len(),
+        first.width,
+        first.height,
+        a.fps
+    );
+    let mut f = Vec::new();
+    if a.noise > 0.0 {
+        f.push(format!("noise {}", a.noise));
+    }
+    if a.blur > 0.0 {
+        f.push(format!("blur {}", a.blur));
+    }
+    if a.light > 0.0 {
+        f.push(format!("light {}", a.light));
+    }
+    if let Some(q) = a.jpeg {
+        f.push(format!("JPEG quality {q}"));
+    }
+    if let Some(d) = rendered.distractor {
+        f.push(format!("distractor at ({:.0}, {:.0}) px", d[0], d[1]));
+    } else if a.distractor {
+        f.push("no place for a distractor outside the zones".into());
+    }
+    println!("faults: {}", if f.is_empty() { "none".to_string() } else { f.join(", ") });
+    println!("frames: {}", a.out.display());
+    if let Some(p) = &a.truth {
+        println!("truth CSV: {}", p.display());
+    }
+    Ok(())
+}
+
+fn film<const N: usize, W: Walker<N>>(w: &W, set: &MarkerSet, a: &RenderArgs, opts: &RenderOptions) -> Result<(String, Rendered)> {
+    let options = integrator_options(&WalkerArgs {
+        model: a.model.clone(),
+        set: Vec::new(),
+        integrator: "dop853".into(),
+        dt: None,
+        tol: None,
+    })?;
+    let motion = Motion::of_gait(w, options, a.steps, (1.0 / a.fps / 20.0).min(1e-3))?;
+    Ok((w.name().to_string(), render(set, &motion, opts)?))
+}
+
+/// Write the frames whole or not at all: a folder is filled beside its final name and then
+/// renamed into place (replacing an earlier folder of frames only).
+fn write_frames(kind: &Target, out: &Path, r: &Rendered) -> Result<()> {
+    match kind {
+        Target::Gif => write_atomic(out, &gif_bytes(&r.frames, r.fps)?),
+        Target::Video => {
+            let dir = match out.parent() {
+                Some(d) if !d.as_os_str().is_empty() => d,
+                _ => Path::new("."),
+            };
+            if !dir.is_dir() {
+                bail!("cannot write {}: the folder {} does not exist", out.display(), dir.display());
+            }
+            let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("mp4");
+            let tmp = dir.join(format!(".{}.tmp{}.{ext}", out.file_name().unwrap_or_default().to_string_lossy(), std::process::id()));
+            let result = write_video(&tmp, &r.frames, r.fps).map_err(anyhow::Error::from).and_then(|_| {
+                std::fs::rename(&tmp, out).with_context(|| format!("cannot write {}", out.display()))
+            });
+            if result.is_err() {
+                let _ = std::fs::remove_file(&tmp);
+            }
+            result
+        }
+        Target::Folder => write_folder(out, r),
+    }
+}
+
+fn write_folder(out: &Path, r: &Rendered) -> Result<()> {
+    if out.exists() {
+        let ours = std::fs::read_dir(out)
+            .with_context(|| format!("cannot read {}", out.display()))?
+            .filter_map(|e| e.ok())
+            .all(|e| e.file_name().to_string_lossy().starts_with("frame_") && e.path().is_file());
+        if !out.is_dir() || !ours {
+            bail!("--out {}: exists and is not a folder of frames written by ambler render; remove it or choose another", out.display());
+        }
+    }
+    let name = out.file_name().with_context(|| format!("{} is not a folder path", out.display()))?;
+    let parent = match out.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if !parent.is_dir() {
+        bail!("cannot write {}: the folder {} does not exist", out.display(), parent.display());
+    }
+    let tmp = parent.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
+    let result = (|| -> Result<()> {
+        std::fs::create_dir(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
+        for (i, png) in png_frames(&r.frames)?.iter().enumerate() {
+            write_atomic(&tmp.join(format!("frame_{i:05}.png")), png)?;
+        }
+        if out.exists() {
+            let old = parent.join(format!(".{}.old{}", name.to_string_lossy(), std::process::id()));
+            std::fs::rename(out, &old)?;
+            std::fs::rename(&tmp, out)?;
+            let _ = std::fs::remove_dir_all(&old);
+        } else {
+            std::fs::rename(&tmp, out)?;
+        }
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+    result.with_context(|| format!("cannot write the frames to {}", out.display()))
+}

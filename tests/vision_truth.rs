@@ -1,0 +1,118 @@
+//! Issue 15, item 5: tracking frames drawn from a simulated gait gives the simulated angles
+//! back. Seed 002's kneed walker (models/guilan-kneed.toml) walks three steps before a
+//! 640x480 camera at 60 frames per second with sensor noise, motion blur, uneven lighting,
+//! JPEG compression, a distractor of a marker's colour outside the zones, and the far leg's
+//! markers hidden behind the near leg as the legs cross.
+
+use ambler::num::Options;
+use ambler::vision::markerset::FillMethod;
+use ambler::vision::{Faults, Flag, MarkerSet, Motion, RenderOptions, Rendered, Tracking, render, track_images};
+use ambler::walkers::build;
+use std::sync::OnceLock;
+
+fn marker_set() -> MarkerSet {
+    MarkerSet::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models/markers/guilan-kneed.toml")))
+        .expect("the sample marker set")
+}
+
+const FAULTS: Faults = Faults { noise: 4.0, blur: 0.5, light: 0.3, jpeg: Some(90), distractor: true, seed: 7 };
+
+/// The faulty video of three steps (rendered once for all tests).
+fn video() -> &'static Rendered {
+    static V: OnceLock<Rendered> = OnceLock::new();
+    V.get_or_init(|| {
+        let w = build("guilan-kneed", &[]).expect("built-in");
+        let motion = ambler::with_walker!(&w, w => Motion::of_gait(w, Options::default(), 3, 2e-4)).expect("walks");
+        render(&marker_set(), &motion, &RenderOptions { faults: FAULTS, ..RenderOptions::default() }).expect("frames")
+    })
+}
+
+fn deg(x: f64) -> f64 {
+    x.to_degrees()
+}
+
+/// RMS of tracked minus true angle [deg] over the frames flagged `flag`, and their count.
+fn angle_rms(tr: &Tracking, truth: &Rendered, k: usize, flag: Flag) -> (f64, usize) {
+    let a = &tr.angles[k];
+    let d: Vec<f64> = (0..a.angle.len()).filter(|&i| a.flags[i] == flag).map(|i| deg(a.angle[i] - truth.angles[k][i])).collect();
+    ((d.iter().map(|x| x * x).sum::<f64>() / d.len().max(1) as f64).sqrt(), d.len())
+}
+
+/// RMS rate error as a fraction of the peak true rate, over the frames whose five-point
+/// stencil (and the low-pass's reach, `reach` frames) does not cross an impact, where the
+/// true rate jumps and no difference formula can follow it.
+fn rate_error(tr: &Tracking, truth: &Rendered, k: usize, reach: f64) -> (f64, usize) {
+    let a = &tr.angles[k];
+    let peak = truth.rates[k].iter().filter(|v| v.is_finite()).fold(0.0f64, |m, v| m.max(v.abs()));
+    let half_exposure = FAULTS.blur / 2.0 / truth.fps;
+    let d: Vec<f64> = (0..a.rate.len())
+        .filter(|&i| {
+            let t = i as f64 / truth.fps + half_exposure;
+            truth.impacts.iter().all(|e| (e - t).abs() > (2.0 + reach + 0.5) / truth.fps)
+        })
+        .filter(|&i| a.rate[i].is_finite() && truth.rates[k][i].is_finite())
+        .map(|i| a.rate[i] - truth.rates[k][i])
+        .collect();
+    ((d.iter().map(|x| x * x).sum::<f64>() / d.len().max(1) as f64).sqrt() / peak, d.len())
+}
+
+#[test]
+fn issue_15_angles_visible_within_0_3_deg_and_filled_within_1_deg() {
+    let v = video();
+    let set = marker_set();
+    let tr = track_images(&v.frames, &set, v.fps).expect("tracked");
+    for (k, a) in set.angles.iter().enumerate() {
+        let (vis, n_vis) = angle_rms(&tr, v, k, Flag::Found);
+        let (fil, n_fil) = angle_rms(&tr, v, k, Flag::Filled);
+        println!("{}: visible {n_vis} frames RMS {vis:.4} deg, filled {n_fil} frames RMS {fil:.4} deg", a.name);
+        assert!(n_vis > v.frames.len() * 3 / 4, "{}: only {n_vis} visible frames", a.name);
+        assert!(vis < 0.3, "{}: RMS {vis} deg on visible frames", a.name);
+        assert!(fil < 1.0, "{}: RMS {fil} deg on filled frames", a.name);
+        assert_eq!(tr.angles[k].flags.iter().filter(|f| **f == Flag::Lost).count(), 0, "{}: lost frames", a.name);
+    }
+    // the far leg's markers really were hidden, at every crossing of the legs (three steps)
+    for m in ["far_knee", "far_ankle"] {
+        let t = tr.tracks.iter().find(|t| t.name == m).expect("marker");
+        let gaps = t.flags.windows(2).filter(|w| w[0] == Flag::Found && w[1] == Flag::Filled).count();
+        assert!(gaps >= 2, "{m}: {gaps} filled gaps");
+        assert!(t.flags.iter().filter(|f| **f == Flag::Filled).count() >= 6, "{m}: too few hidden frames");
+    }
+    // the distractor (a disc of the hip marker's colour outside the hip's zone) is never taken
+    let d = v.distractor.expect("a distractor is drawn");
+    for t in &tr.tracks {
+        for p in t.px.iter().filter(|p| p[0].is_finite()) {
+            assert!((p[0] - d[0]).hypot(p[1] - d[1]) > 20.0, "{} taken at the distractor", t.name);
+        }
+    }
+}
+
+#[test]
+fn issue_15_seed_002_linear_regression_fill_stays_within_1_deg() {
+    let v = video();
+    let mut set = marker_set();
+    set.limits.fill = FillMethod::Linear;
+    let tr = track_images(&v.frames, &set, v.fps).expect("tracked");
+    for (k, a) in set.angles.iter().enumerate() {
+        let (fil, n) = angle_rms(&tr, v, k, Flag::Filled);
+        println!("{}: linear regression, {n} filled frames RMS {fil:.4} deg", a.name);
+        assert!(fil < 1.0, "{}: RMS {fil} deg on filled frames", a.name);
+    }
+}
+
+#[test]
+fn issue_15_rates_within_2_percent_of_peak() {
+    let v = video();
+    let mut set = marker_set();
+    // raw five-point differences of the positions
+    let raw = track_images(&v.frames, &set, v.fps).expect("tracked");
+    // after the zero-lag low-pass of the gait lab (Winter 2009): 8 Hz at 60 frames/s
+    set.limits.lowpass_hz = Some(8.0);
+    let smooth = track_images(&v.frames, &set, v.fps).expect("tracked");
+    for (k, a) in set.angles.iter().enumerate() {
+        let (e_raw, n_raw) = rate_error(&raw, v, k, 0.0);
+        let (e, n) = rate_error(&smooth, v, k, 4.0);
+        println!("{}: rate RMS error {:.2} % of peak raw ({n_raw} frames), {:.2} % low-passed ({n} frames)", a.name, 100.0 * e_raw, 100.0 * e);
+        assert!(n > v.frames.len() / 3, "{}: only {n} frames away from impacts", a.name);
+        assert!(e < 0.02, "{}: rate RMS error {:.2} % of the peak rate", a.name, 100.0 * e);
+    }
+}
