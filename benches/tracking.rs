@@ -14,8 +14,8 @@ use std::hint::black_box;
 fn tracking(c: &mut Criterion) {
     let set = MarkerSet::load(std::path::Path::new("models/markers/guilan-kneed.toml")).expect("marker set");
     let w = build("guilan-kneed", &[]).expect("built-in");
-    let motion =
-        ambler::with_walker!(&w, w => Motion::of_gait(w, Options::default(), 1, 1e-3)).expect("the gait walks");
+    let motion = ambler::with_walker!(&w, w => Motion::of_gait(w, Options::default(), 1, 1e-3))
+        .expect("the gait walks");
     let faults = Faults { noise: 4.0, light: 0.3, ..Faults::NONE };
     let r = render(&set, &motion, &RenderOptions { faults, ..RenderOptions::default() }).expect("frames");
     let frames = &r.frames;

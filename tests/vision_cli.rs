@@ -22,10 +22,21 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
-/// One step of the kneed walker as PNG frames.
-fn frames(dir: &Path) -> PathBuf {
+/// Steps of the kneed walker as PNG frames.
+fn frames(dir: &Path, steps: &str) -> PathBuf {
     let out = dir.join("walk");
-    let o = ambler(&["render", "guilan-kneed", "--markers", MARKERS, "--out", out.to_str().unwrap(), "--steps", "1", "--noise", "2"]);
+    let o = ambler(&[
+        "render",
+        "guilan-kneed",
+        "--markers",
+        MARKERS,
+        "--out",
+        out.to_str().unwrap(),
+        "--steps",
+        steps,
+        "--noise",
+        "2",
+    ]);
     let (so, se) = text(&o);
     assert!(o.status.success(), "{so}{se}");
     assert!(so.contains("frames 640x480 at 60 fps"), "{so}");
@@ -43,7 +54,7 @@ fn fails_with(args: &[&str], needle: &str) {
 #[test]
 fn render_then_track_a_folder_writes_the_csv_and_compares_with_the_model() {
     let dir = scratch("folder");
-    let walk = frames(&dir);
+    let walk = frames(&dir, "3");
     let n = std::fs::read_dir(&walk).unwrap().count();
     assert!(n > 40, "{n} frames");
     let csv = dir.join("track.csv");
@@ -69,7 +80,15 @@ fn render_then_track_a_folder_writes_the_csv_and_compares_with_the_model() {
     let body = std::fs::read_to_string(&csv).unwrap();
     let mut lines = body.lines();
     let head = lines.next().unwrap();
-    for col in ["time_s", "hip_x_px", "hip_y_m", "far_knee_flag", "near_thigh_rad", "near_thigh_rate_rad_s", "near_thigh_acc_rad_s2"] {
+    for col in [
+        "time_s",
+        "hip_x_px",
+        "hip_y_m",
+        "far_knee_flag",
+        "near_thigh_rad",
+        "near_thigh_rate_rad_s",
+        "near_thigh_acc_rad_s2",
+    ] {
         assert!(head.split(',').any(|c| c == col), "{col} missing from {head}");
     }
     assert_eq!(lines.count(), n);
@@ -90,7 +109,18 @@ fn render_then_track_a_folder_writes_the_csv_and_compares_with_the_model() {
 fn a_gif_and_a_video_give_their_own_frame_rate() {
     let dir = scratch("gif");
     let gif = dir.join("walk.gif");
-    let o = ambler(&["render", "guilan-kneed", "--markers", MARKERS, "--out", gif.to_str().unwrap(), "--steps", "1", "--fps", "50"]);
+    let o = ambler(&[
+        "render",
+        "guilan-kneed",
+        "--markers",
+        MARKERS,
+        "--out",
+        gif.to_str().unwrap(),
+        "--steps",
+        "1",
+        "--fps",
+        "50",
+    ]);
     assert!(o.status.success(), "{:?}", text(&o));
     let o = ambler(&["track", gif.to_str().unwrap(), "--markers", MARKERS]);
     let (so, se) = text(&o);
@@ -105,7 +135,18 @@ fn a_gif_and_a_video_give_their_own_frame_rate() {
         return;
     }
     let mp4 = dir.join("walk.mp4");
-    let o = ambler(&["render", "guilan-kneed", "--markers", MARKERS, "--out", mp4.to_str().unwrap(), "--steps", "1", "--fps", "30"]);
+    let o = ambler(&[
+        "render",
+        "guilan-kneed",
+        "--markers",
+        MARKERS,
+        "--out",
+        mp4.to_str().unwrap(),
+        "--steps",
+        "1",
+        "--fps",
+        "30",
+    ]);
     assert!(o.status.success(), "{:?}", text(&o));
     let o = ambler(&["track", mp4.to_str().unwrap(), "--markers", MARKERS, "--compare", "guilan-kneed"]);
     let (so, se) = text(&o);
@@ -117,12 +158,18 @@ fn a_gif_and_a_video_give_their_own_frame_rate() {
 #[test]
 fn bad_input_is_a_clear_error_and_writes_nothing() {
     let dir = scratch("bad");
-    let walk = frames(&dir);
+    let walk = frames(&dir, "1");
     let csv = dir.join("out.csv");
     let out = csv.to_str().unwrap();
-    fails_with(&["track", dir.join("missing").to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--out", out], "no such file or folder");
+    fails_with(
+        &["track", dir.join("missing").to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--out", out],
+        "no such file or folder",
+    );
     fails_with(&["track", walk.to_str().unwrap(), "--markers", MARKERS, "--out", out], "give --fps");
-    fails_with(&["track", walk.to_str().unwrap(), "--markers", MARKERS, "--fps", "-3", "--out", out], "--fps -3 is outside");
+    fails_with(
+        &["track", walk.to_str().unwrap(), "--markers", MARKERS, "--fps=-3", "--out", out],
+        "--fps -3 is outside",
+    );
     // an empty folder
     let empty = dir.join("empty");
     std::fs::create_dir(&empty).unwrap();
@@ -134,10 +181,17 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
         std::fs::copy(walk.join(f), mixed.join(f)).unwrap();
     }
     let small = ambler::vision::RgbImage::filled(320, 240, [0, 0, 0]);
-    std::fs::write(mixed.join("frame_00002.png"), ambler::vision::encode::png_bytes(&small).unwrap()).unwrap();
-    fails_with(&["track", mixed.to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--out", out], "frame 2 is 320x240 but the first frame is 640x480");
+    std::fs::write(mixed.join("frame_00002.png"), ambler::vision::encode::png_bytes(&small).unwrap())
+        .unwrap();
+    fails_with(
+        &["track", mixed.to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--out", out],
+        "frame 2 is 320x240 but the first frame is 640x480",
+    );
     std::fs::write(mixed.join("frame_00002.png"), b"not a png").unwrap();
-    fails_with(&["track", mixed.to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--out", out], "frame_00002.png: cannot decode frame");
+    fails_with(
+        &["track", mixed.to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--out", out],
+        "frame_00002.png: cannot decode frame",
+    );
     // a colour box that finds nothing, an angle naming an unknown marker, a box out of range
     let set = std::fs::read_to_string(MARKERS).unwrap();
     let write_set = |name: &str, body: String| {
@@ -145,15 +199,51 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
         std::fs::write(&p, body).unwrap();
         p
     };
-    let nothing = write_set("nothing.toml", set.replacen("rgb = [150, 255, 0, 110, 110, 255]", "rgb = [0, 10, 250, 255, 0, 10]", 1));
-    fails_with(&["track", walk.to_str().unwrap(), "--markers", nothing.to_str().unwrap(), "--fps", "60", "--out", out], "marker 'hip': its colour box finds nothing in any of the");
+    let nothing = write_set("nothing.toml", set.replacen("hsv = [285, 335,", "hsv = [90, 100,", 1));
+    fails_with(
+        &[
+            "track",
+            walk.to_str().unwrap(),
+            "--markers",
+            nothing.to_str().unwrap(),
+            "--fps",
+            "60",
+            "--out",
+            out,
+        ],
+        "marker 'hip': its colour box finds nothing in any of the",
+    );
     let unknown = write_set("unknown.toml", set.replacen("from = \"near_knee\"", "from = \"near_toe\"", 1));
-    fails_with(&["track", walk.to_str().unwrap(), "--markers", unknown.to_str().unwrap(), "--fps", "60"], "angle 'near_thigh' names the unknown marker 'near_toe'");
+    fails_with(
+        &["track", walk.to_str().unwrap(), "--markers", unknown.to_str().unwrap(), "--fps", "60"],
+        "angle 'near_thigh' names the unknown marker 'near_toe'",
+    );
     let range = write_set("range.toml", set.replacen("rgb = [150, 255,", "rgb = [150, 256,", 1));
-    fails_with(&["track", walk.to_str().unwrap(), "--markers", range.to_str().unwrap(), "--fps", "60"], "marker 'hip': rgb r_max = 256 is outside its valid range [0, 255]");
-    fails_with(&["track", walk.to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--compare", "nosuchwalker"], "unknown model");
-    fails_with(&["render", "guilan-kneed", "--markers", MARKERS, "--out", dir.join("x.bmp").to_str().unwrap()], "is not a frame format");
-    fails_with(&["render", "guilan-kneed", "--markers", MARKERS, "--out", dir.join("f").to_str().unwrap(), "--blur", "2"], "blur = 2 (valid [0, 1])");
+    fails_with(
+        &["track", walk.to_str().unwrap(), "--markers", range.to_str().unwrap(), "--fps", "60"],
+        "marker 'hip': rgb r_max = 256 is outside its valid range [0, 255]",
+    );
+    fails_with(
+        &["track", walk.to_str().unwrap(), "--markers", MARKERS, "--fps", "60", "--compare", "nosuchwalker"],
+        "unknown model",
+    );
+    fails_with(
+        &["render", "guilan-kneed", "--markers", MARKERS, "--out", dir.join("x.bmp").to_str().unwrap()],
+        "is not a frame format",
+    );
+    fails_with(
+        &[
+            "render",
+            "guilan-kneed",
+            "--markers",
+            MARKERS,
+            "--out",
+            dir.join("f").to_str().unwrap(),
+            "--blur",
+            "2",
+        ],
+        "blur = 2 (valid [0, 1])",
+    );
     assert!(!csv.exists(), "a failed run wrote {out}");
     assert!(!dir.join("f").exists());
 }

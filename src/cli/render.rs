@@ -84,11 +84,21 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     }
     let kind = target(&a.out)?;
     if matches!(kind, Target::Video) && !ambler::vision::ffmpeg::available() {
-        bail!("--out {}: video files are written by the ffmpeg program, which is not installed; install it (Debian/Ubuntu: apt-get install ffmpeg) or write a folder of PNG frames or a .gif", a.out.display());
+        bail!(
+            "--out {}: video files are written by the ffmpeg program, which is not installed; install it (Debian/Ubuntu: apt-get install ffmpeg) or write a folder of PNG frames or a .gif",
+            a.out.display()
+        );
     }
     let set = MarkerSet::load(&a.markers)?;
     let walker = build(&a.model, &a.set)?;
-    let faults = Faults { noise: a.noise, blur: a.blur, light: a.light, jpeg: a.jpeg, distractor: a.distractor, seed: a.seed };
+    let faults = Faults {
+        noise: a.noise,
+        blur: a.blur,
+        light: a.light,
+        jpeg: a.jpeg,
+        distractor: a.distractor,
+        seed: a.seed,
+    };
     let opts = RenderOptions { fps: a.fps, faults, ..RenderOptions::default() };
     let (name, rendered) = with_walker!(&walker, w => film(w, &set, a, &opts))?;
     write_frames(&kind, &a.out, &rendered)?;
@@ -130,7 +140,12 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     Ok(())
 }
 
-fn film<const N: usize, W: Walker<N>>(w: &W, set: &MarkerSet, a: &RenderArgs, opts: &RenderOptions) -> Result<(String, Rendered)> {
+fn film<const N: usize, W: Walker<N>>(
+    w: &W,
+    set: &MarkerSet,
+    a: &RenderArgs,
+    opts: &RenderOptions,
+) -> Result<(String, Rendered)> {
     let options = integrator_options(&WalkerArgs {
         model: a.model.clone(),
         set: Vec::new(),
@@ -156,7 +171,11 @@ fn write_frames(kind: &Target, out: &Path, r: &Rendered) -> Result<()> {
                 bail!("cannot write {}: the folder {} does not exist", out.display(), dir.display());
             }
             let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("mp4");
-            let tmp = dir.join(format!(".{}.tmp{}.{ext}", out.file_name().unwrap_or_default().to_string_lossy(), std::process::id()));
+            let tmp = dir.join(format!(
+                ".{}.tmp{}.{ext}",
+                out.file_name().unwrap_or_default().to_string_lossy(),
+                std::process::id()
+            ));
             let result = write_video(&tmp, &r.frames, r.fps).map_err(anyhow::Error::from).and_then(|_| {
                 std::fs::rename(&tmp, out).with_context(|| format!("cannot write {}", out.display()))
             });
@@ -176,7 +195,10 @@ fn write_folder(out: &Path, r: &Rendered) -> Result<()> {
             .filter_map(|e| e.ok())
             .all(|e| e.file_name().to_string_lossy().starts_with("frame_") && e.path().is_file());
         if !out.is_dir() || !ours {
-            bail!("--out {}: exists and is not a folder of frames written by ambler render; remove it or choose another", out.display());
+            bail!(
+                "--out {}: exists and is not a folder of frames written by ambler render; remove it or choose another",
+                out.display()
+            );
         }
     }
     let name = out.file_name().with_context(|| format!("{} is not a folder path", out.display()))?;

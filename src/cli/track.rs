@@ -76,7 +76,9 @@ pub fn run(a: &TrackArgs) -> Result<()> {
         );
     }
     let comparison = match (&walker, &a.compare) {
-        (Some(w), Some(model)) => Some((model.clone(), with_walker!(w, w => model_comparison(w, &set, &tr))?)),
+        (Some(w), Some(model)) => {
+            Some((model.clone(), with_walker!(w, w => model_comparison(w, &set, &tr))?))
+        }
         _ => None,
     };
     if let Some(path) = &a.out {
@@ -85,15 +87,20 @@ pub fn run(a: &TrackArgs) -> Result<()> {
     let mut written = Vec::new();
     if let Some(dir) = &a.plot {
         if dir.extension().is_some() {
-            bail!("--plot {}: give a folder (the tracks, angles and rates are separate pictures)", dir.display());
+            bail!(
+                "--plot {}: give a folder (the tracks, angles and rates are separate pictures)",
+                dir.display()
+            );
         }
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create the folder {}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create the folder {}", dir.display()))?;
         let first = source.first()?;
         let png = tracks_picture(&first, &tr)?;
         let p = dir.join("tracks.png");
         write_atomic(&p, &png)?;
         written.push(p);
-        let mut figs = vec![("angles".to_string(), angle_figure(&tr)), ("rates".to_string(), rate_figure(&tr))];
+        let mut figs =
+            vec![("angles".to_string(), angle_figure(&tr)), ("rates".to_string(), rate_figure(&tr))];
         if let Some((model, c)) = &comparison {
             figs.push(("compare".to_string(), compare_figure(&tr, c, model)));
         }
@@ -113,7 +120,11 @@ pub fn run(a: &TrackArgs) -> Result<()> {
 }
 
 /// Simulate enough of the walker's gait to cover the video and two steps more, and compare.
-fn model_comparison<const N: usize, W: Walker<N>>(w: &W, set: &MarkerSet, tr: &Tracking) -> Result<Comparison> {
+fn model_comparison<const N: usize, W: Walker<N>>(
+    w: &W,
+    set: &MarkerSet,
+    tr: &Tracking,
+) -> Result<Comparison> {
     let options = integrator_options(&WalkerArgs {
         model: w.name().into(),
         set: Vec::new(),
@@ -145,7 +156,12 @@ fn print_summary(a: &TrackArgs, set: &MarkerSet, tr: &Tracking) {
         tr.info.height,
         tr.fps
     );
-    println!("scale {} m/px, gaps filled by {}, at most {} frames", num(tr.metres_per_pixel), set.limits.fill.name(), set.limits.max_gap);
+    println!(
+        "scale {} m/px, gaps filled by {}, at most {} frames",
+        num(tr.metres_per_pixel),
+        set.limits.fill.name(),
+        set.limits.max_gap
+    );
     println!();
     println!("{:<14} {:>6} {:>7} {:>6}  {:>14}", "marker", "found", "filled", "lost", "partly hidden");
     for (k, t) in tr.tracks.iter().enumerate() {
@@ -156,7 +172,10 @@ fn print_summary(a: &TrackArgs, set: &MarkerSet, tr: &Tracking) {
         return;
     }
     println!();
-    println!("{:<14} {:>6} {:>7} {:>6}  {:>10} {:>10} {:>14}", "angle", "found", "filled", "lost", "min [rad]", "max [rad]", "max |rate| [rad/s]");
+    println!(
+        "{:<14} {:>6} {:>7} {:>6}  {:>10} {:>10} {:>14}",
+        "angle", "found", "filled", "lost", "min [rad]", "max [rad]", "max |rate| [rad/s]"
+    );
     for a in &tr.angles {
         let (f, fi, l) = counts(&a.flags);
         let fin = |v: &[f64]| v.iter().copied().filter(|x| x.is_finite()).collect::<Vec<_>>();
@@ -191,7 +210,11 @@ fn print_comparison(model: &str, tr: &Tracking, c: &Comparison) {
         head.push_str(&format!(" {f:>9}"));
     }
     println!("{head}");
-    let row = |v: &[f64]| v.iter().map(|x| format!(" {:>9}", if x.is_finite() { format!("{x:.4}") } else { "-".into() })).collect::<String>();
+    let row = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!(" {:>9}", if x.is_finite() { format!("{x:.4}") } else { "-".into() }))
+            .collect::<String>()
+    };
     for (k, a) in tr.angles.iter().enumerate() {
         let diff: Vec<f64> = s.tracked[k].iter().zip(&s.model[k]).map(|(t, m)| t - m).collect();
         println!("{:<14} {:<9}{}", a.name, "tracked", row(&s.tracked[k]));

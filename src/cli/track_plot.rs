@@ -47,7 +47,8 @@ fn series_over_time(tr: &Tracking, values: impl Fn(usize) -> Vec<f64>) -> Vec<Se
 
 /// Each angle against time (NaN where lost).
 pub fn angle_figure(tr: &Tracking) -> Figure {
-    let mut fig = Figure::new("tracked angles (from the vertical, counter-clockwise)", "time [s]", "angle [rad]");
+    let mut fig =
+        Figure::new("tracked angles (from the vertical, counter-clockwise)", "time [s]", "angle [rad]");
     for s in series_over_time(tr, |k| tr.angles[k].angle.clone()) {
         fig = fig.with_series(s);
     }

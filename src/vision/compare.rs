@@ -57,7 +57,10 @@ fn tracked_at(tr: &Tracking, k: usize, t: f64) -> f64 {
 /// Compare the tracked angles with the marker set's angles on `motion`.
 pub fn compare(set: &MarkerSet, tr: &Tracking, motion: &Motion) -> Result<Comparison> {
     if set.angles.is_empty() {
-        return Err(VisionError::Invalid { what: "compare".into(), reason: "the marker set defines no [[angle]]".into() });
+        return Err(VisionError::Invalid {
+            what: "compare".into(),
+            reason: "the marker set defines no [[angle]]".into(),
+        });
     }
     let n = tr.info.count;
     let video = (n.saturating_sub(1)) as f64 / tr.fps;
@@ -67,13 +70,20 @@ pub fn compare(set: &MarkerSet, tr: &Tracking, motion: &Motion) -> Result<Compar
     if span <= 0.0 || motion.strikes.len() < 2 {
         return Err(VisionError::Invalid {
             what: "compare".into(),
-            reason: format!("the simulated gait ({:.3} s) is not longer than the video ({video:.3} s)", motion.duration()),
+            reason: format!(
+                "the simulated gait ({:.3} s) is not longer than the video ({video:.3} s)",
+                motion.duration()
+            ),
         });
     }
-    let used: Vec<usize> =
-        (0..n).filter(|&i| tr.angles.iter().all(|a| a.flags[i] == Flag::Found && a.angle[i].is_finite())).collect();
+    let used: Vec<usize> = (0..n)
+        .filter(|&i| tr.angles.iter().all(|a| a.flags[i] == Flag::Found && a.angle[i].is_finite()))
+        .collect();
     if used.is_empty() {
-        return Err(VisionError::Invalid { what: "compare".into(), reason: "no frame has every angle found".into() });
+        return Err(VisionError::Invalid {
+            what: "compare".into(),
+            reason: "no frame has every angle found".into(),
+        });
     }
     let mpp = tr.metres_per_pixel;
     let cost = |shift: f64| -> Result<f64> {
@@ -143,7 +153,8 @@ fn step_table(set: &MarkerSet, tr: &Tracking, motion: &Motion, shift: f64) -> Re
     let (start, period) = (w[0] - shift, w[1] - w[0]);
     // just inside the step at its ends, so that each heel strike belongs to this step
     let eps = 1e-9;
-    let times: Vec<f64> = FRACTIONS.iter().map(|f| (start + f * period).clamp(start + eps, start + period - eps)).collect();
+    let times: Vec<f64> =
+        FRACTIONS.iter().map(|f| (start + f * period).clamp(start + eps, start + period - eps)).collect();
     let model_times: Vec<f64> = times.iter().map(|t| t + shift).collect();
     let (_, model, _) = truth(set, motion, &model_times, tr.metres_per_pixel)?;
     let tracked = (0..set.angles.len())

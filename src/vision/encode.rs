@@ -43,7 +43,8 @@ pub fn gif_bytes(frames: &[RgbImage], fps: f64) -> Result<Vec<u8>> {
         .collect();
     let mut bytes = Vec::new();
     {
-        let mut enc = gif::Encoder::new(&mut bytes, first.width as u16, first.height as u16, &[]).map_err(err)?;
+        let mut enc =
+            gif::Encoder::new(&mut bytes, first.width as u16, first.height as u16, &[]).map_err(err)?;
         enc.set_repeat(gif::Repeat::Infinite).map_err(err)?;
         for g in &quantised {
             enc.write_frame(g).map_err(err)?;

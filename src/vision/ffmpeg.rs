@@ -17,26 +17,44 @@ fn missing(path: &Path) -> VisionError {
 
 /// Start `program` with `args`; a program that is not installed is [`VisionError::FfmpegMissing`].
 fn spawn(program: &str, args: &[&str], path: &Path, stdin: Stdio) -> Result<Child> {
-    Command::new(program).args(args).stdin(stdin).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().map_err(
-        |e| match e.kind() {
+    Command::new(program)
+        .args(args)
+        .stdin(stdin)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| match e.kind() {
             std::io::ErrorKind::NotFound => missing(path),
             _ => VisionError::Ffmpeg { path: path.into(), reason: format!("cannot start {program}: {e}") },
-        },
-    )
+        })
 }
 
 /// Whether the `ffmpeg` and `ffprobe` programs can be run.
 pub fn available() -> bool {
     ["ffmpeg", "ffprobe"].iter().all(|p| {
-        Command::new(p).arg("-version").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok_and(|s| s.success())
+        Command::new(p)
+            .arg("-version")
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success())
     })
 }
 
 /// Width, height and frame rate of the first video stream.
 fn probe(path: &Path) -> Result<(u32, u32, Option<f64>)> {
     let p = path.to_string_lossy();
-    let args =
-        ["-v", "error", "-select_streams", "v:0", "-show_entries", "stream=width,height,r_frame_rate", "-of", "csv=p=0", &p];
+    let args = [
+        "-v",
+        "error",
+        "-select_streams",
+        "v:0",
+        "-show_entries",
+        "stream=width,height,r_frame_rate",
+        "-of",
+        "csv=p=0",
+        &p,
+    ];
     let out = spawn("ffprobe", &args, path, Stdio::null())?
         .wait_with_output()
         .map_err(|e| VisionError::Ffmpeg { path: path.into(), reason: e.to_string() })?;
@@ -100,7 +118,10 @@ impl VideoReader {
             }
         }
         if got == 0 {
-            let status = self.child.wait().map_err(|e| VisionError::Ffmpeg { path: self.path.clone(), reason: e.to_string() })?;
+            let status = self
+                .child
+                .wait()
+                .map_err(|e| VisionError::Ffmpeg { path: self.path.clone(), reason: e.to_string() })?;
             if !status.success() {
                 let mut err = String::new();
                 if let Some(mut s) = self.child.stderr.take() {
@@ -111,7 +132,10 @@ impl VideoReader {
             return Ok(None);
         }
         if got < data.len() {
-            return Err(VisionError::Ffmpeg { path: self.path.clone(), reason: "the stream ended inside a frame".into() });
+            return Err(VisionError::Ffmpeg {
+                path: self.path.clone(),
+                reason: "the stream ended inside a frame".into(),
+            });
         }
         Ok(Some(RgbImage { width: self.width, height: self.height, data }))
     }
@@ -128,14 +152,17 @@ impl Drop for VideoReader {
 /// names, near-lossless: CRF 12, 4:4:4 chroma so that colours at marker edges survive).
 pub fn write_video(path: &Path, frames: &[RgbImage], fps: f64) -> Result<()> {
     let Some(first) = frames.first() else {
-        return Err(VisionError::Invalid { what: path.display().to_string(), reason: "no frames to write".into() });
+        return Err(VisionError::Invalid {
+            what: path.display().to_string(),
+            reason: "no frames to write".into(),
+        });
     };
     let size = format!("{}x{}", first.width, first.height);
     let rate = format!("{fps}");
     let p = path.to_string_lossy();
     let args = [
-        "-v", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", &rate, "-i", "-", "-c:v",
-        "libx264", "-preset", "veryfast", "-crf", "12", "-pix_fmt", "yuv444p", &p,
+        "-v", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", &rate, "-i", "-",
+        "-c:v", "libx264", "-preset", "veryfast", "-crf", "12", "-pix_fmt", "yuv444p", &p,
     ];
     let mut child = spawn("ffmpeg", &args, path, Stdio::piped())?;
     let mut stdin = child.stdin.take().expect("stdin is piped");

@@ -29,7 +29,8 @@ pub fn fill_gaps(track: &mut Track, limits: &TrackingLimits) -> usize {
         if end - start > limits.max_gap || start == 0 || end == n {
             continue;
         }
-        let before: Vec<usize> = (0..start).rev().take_while(|&k| found(k, track)).take(limits.fill_support).collect();
+        let before: Vec<usize> =
+            (0..start).rev().take_while(|&k| found(k, track)).take(limits.fill_support).collect();
         let after: Vec<usize> = (end..n).take_while(|&k| found(k, track)).take(limits.fill_support).collect();
         if before.len() < 2 || after.len() < 2 {
             continue;
@@ -142,8 +143,7 @@ mod tests {
 
     #[test]
     fn a_long_gap_stays_a_gap_and_the_edges_are_not_extrapolated() {
-        let limits =
-            TrackingLimits {
+        let limits = TrackingLimits {
             max_jump: 10.0,
             max_gap: 3,
             fill_support: 4,

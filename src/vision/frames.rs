@@ -63,10 +63,12 @@ impl FrameSource {
             return Err(VisionError::NotFound { path: path.into() });
         }
         if path.is_dir() {
-            let entries =
-                std::fs::read_dir(path).map_err(|e| VisionError::Read { path: path.into(), reason: e.to_string() })?;
-            let mut files: Vec<PathBuf> =
-                entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_file() && is_frame_file(p)).collect();
+            let entries = std::fs::read_dir(path)
+                .map_err(|e| VisionError::Read { path: path.into(), reason: e.to_string() })?;
+            let mut files: Vec<PathBuf> = entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.is_file() && is_frame_file(p))
+                .collect();
             if files.is_empty() {
                 return Err(VisionError::NoFrames { path: path.into() });
             }
@@ -108,7 +110,10 @@ impl FrameSource {
                     })
                     .collect();
                 let out = out?;
-                Ok((out.into_iter().collect(), FrameInfo { count: files.len(), width: w, height: h, fps: None }))
+                Ok((
+                    out.into_iter().collect(),
+                    FrameInfo { count: files.len(), width: w, height: h, fps: None },
+                ))
             }
             FrameSource::Gif(path) => {
                 let mut gif = GifFrames::open(path)?;
@@ -130,9 +135,9 @@ impl FrameSource {
             FrameSource::Gif(path) => {
                 GifFrames::open(path)?.next()?.ok_or_else(|| VisionError::NoFrames { path: path.clone() })
             }
-            FrameSource::Video(path) => {
-                ffmpeg::VideoReader::open(path)?.next()?.ok_or_else(|| VisionError::NoFrames { path: path.clone() })
-            }
+            FrameSource::Video(path) => ffmpeg::VideoReader::open(path)?
+                .next()?
+                .ok_or_else(|| VisionError::NoFrames { path: path.clone() }),
         }
     }
 }
@@ -191,7 +196,8 @@ fn batched<T: Send>(
 
 /// Decode one PNG or JPEG frame.
 pub fn read_frame(path: &Path) -> Result<RgbImage> {
-    let bytes = std::fs::read(path).map_err(|e| VisionError::Read { path: path.into(), reason: e.to_string() })?;
+    let bytes =
+        std::fs::read(path).map_err(|e| VisionError::Read { path: path.into(), reason: e.to_string() })?;
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).unwrap_or_default();
     let decoded = if ext == "png" { decode_png(&bytes) } else { decode_jpeg(&bytes) };
     decoded.map_err(|reason| VisionError::Decode { path: path.into(), reason })
@@ -243,8 +249,10 @@ struct GifFrames {
 
 impl GifFrames {
     fn open(path: &Path) -> Result<GifFrames> {
-        let err = |e: &dyn std::fmt::Display| VisionError::Decode { path: path.into(), reason: e.to_string() };
-        let file = std::fs::File::open(path).map_err(|e| VisionError::Read { path: path.into(), reason: e.to_string() })?;
+        let err =
+            |e: &dyn std::fmt::Display| VisionError::Decode { path: path.into(), reason: e.to_string() };
+        let file = std::fs::File::open(path)
+            .map_err(|e| VisionError::Read { path: path.into(), reason: e.to_string() })?;
         let mut opts = gif::DecodeOptions::new();
         opts.set_color_output(gif::ColorOutput::RGBA);
         let decoder = opts.read_info(std::io::BufReader::new(file)).map_err(|e| err(&e))?;
@@ -282,7 +290,8 @@ impl GifFrames {
             self.fps = Some(100.0 / frame.delay as f64);
         }
         let saved = (frame.dispose == gif::DisposalMethod::Previous).then(|| self.canvas.clone());
-        let (fw, fh, left, top) = (frame.width as u32, frame.height as u32, frame.left as u32, frame.top as u32);
+        let (fw, fh, left, top) =
+            (frame.width as u32, frame.height as u32, frame.left as u32, frame.top as u32);
         for y in 0..fh {
             for x in 0..fw {
                 let (cx, cy) = (left + x, top + y);

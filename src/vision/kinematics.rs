@@ -113,15 +113,19 @@ mod tests {
         // the five-point formulas are exact for polynomials of degree 4 (first derivative)
         // and 3 (second derivative, whose error term carries f^(5) at the ends)
         let h = 0.1;
-        let f: Vec<f64> = (0..12).map(|i| {
-            let t = i as f64 * h;
-            1.0 - 2.0 * t + 0.5 * t * t - 0.3 * t * t * t + 0.2 * t.powi(4)
-        }).collect();
+        let f: Vec<f64> = (0..12)
+            .map(|i| {
+                let t = i as f64 * h;
+                1.0 - 2.0 * t + 0.5 * t * t - 0.3 * t * t * t + 0.2 * t.powi(4)
+            })
+            .collect();
         let (d1, _) = five_point(&f, h);
-        let g: Vec<f64> = (0..12).map(|i| {
-            let t = i as f64 * h;
-            1.0 - 2.0 * t + 0.5 * t * t - 0.3 * t * t * t
-        }).collect();
+        let g: Vec<f64> = (0..12)
+            .map(|i| {
+                let t = i as f64 * h;
+                1.0 - 2.0 * t + 0.5 * t * t - 0.3 * t * t * t
+            })
+            .collect();
         let (_, d2c) = five_point(&g, h);
         for i in 0..12 {
             let t = i as f64 * h;

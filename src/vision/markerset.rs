@@ -342,7 +342,12 @@ fn marker(m: &RawMarker) -> Result<Marker> {
         None => None,
         Some(z) => {
             if z.iter().any(|&v| !(0..=100_000).contains(&v)) || z[0] >= z[2] || z[1] >= z[3] {
-                return Err(range_err(n, "zone", format!("{z:?}"), "[x0, y0, x1, y1] with 0 <= x0 < x1, 0 <= y0 < y1"));
+                return Err(range_err(
+                    n,
+                    "zone",
+                    format!("{z:?}"),
+                    "[x0, y0, x1, y1] with 0 <= x0 < x1, 0 <= y0 < y1",
+                ));
             }
             Some(Zone { x0: z[0] as u32, y0: z[1] as u32, x1: z[2] as u32, y1: z[3] as u32 })
         }
@@ -363,7 +368,15 @@ fn marker(m: &RawMarker) -> Result<Marker> {
     {
         return Err(range_err(n, "place.at", p.at, "[0, 1]"));
     }
-    Ok(Marker { name: m.name.clone(), rgb: RgbBox { lo, hi }, hsv, zone, area, paint, place: m.place.clone() })
+    Ok(Marker {
+        name: m.name.clone(),
+        rgb: RgbBox { lo, hi },
+        hsv,
+        zone,
+        area,
+        paint,
+        place: m.place.clone(),
+    })
 }
 
 fn limits(r: &RawLimits, bad: &dyn Fn(String) -> VisionError) -> Result<TrackingLimits> {
@@ -373,11 +386,15 @@ fn limits(r: &RawLimits, bad: &dyn Fn(String) -> VisionError) -> Result<Tracking
     }
     let max_gap = r.max_gap.unwrap_or(10);
     if !(0..=10_000).contains(&max_gap) {
-        return Err(bad(format!("tracking.max_gap = {max_gap} frames is outside its valid range [0, 10000]")));
+        return Err(bad(format!(
+            "tracking.max_gap = {max_gap} frames is outside its valid range [0, 10000]"
+        )));
     }
     let fill_support = r.fill_support.unwrap_or(4);
     if !(2..=100).contains(&fill_support) {
-        return Err(bad(format!("tracking.fill_support = {fill_support} frames is outside its valid range [2, 100]")));
+        return Err(bad(format!(
+            "tracking.fill_support = {fill_support} frames is outside its valid range [2, 100]"
+        )));
     }
     let fill_name = r.fill.as_deref().unwrap_or("spline");
     let Some(fill) = FillMethod::parse(fill_name) else {

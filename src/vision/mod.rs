@@ -7,8 +7,8 @@
 //! and the model set against the camera ([`compare`]).
 
 pub mod compare;
-pub mod csv;
 pub mod components;
+pub mod csv;
 pub mod detect;
 pub mod encode;
 pub mod error;

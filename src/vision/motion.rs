@@ -67,7 +67,11 @@ impl Motion {
             }
             if links.is_empty() {
                 let at = |j: usize| names.iter().position(|k| *k == physical(joints[j].name, *step));
-                links = pairs.iter().filter_map(|&(a, b)| Some((at(a)?, at(b)?))).filter(|(a, b)| a != b).collect();
+                links = pairs
+                    .iter()
+                    .filter_map(|&(a, b)| Some((at(a)?, at(b)?)))
+                    .filter(|(a, b)| a != b)
+                    .collect();
             }
             times.push(*t);
             steps.push(*step);
@@ -90,7 +94,12 @@ impl Motion {
     }
 
     /// `steps` steps of the walker's stable gait (or its first), sampled every `sample_dt`.
-    pub fn of_gait<const N: usize, W: Walker<N>>(w: &W, options: Options, steps: usize, sample_dt: f64) -> Result<Motion> {
+    pub fn of_gait<const N: usize, W: Walker<N>>(
+        w: &W,
+        options: Options,
+        steps: usize,
+        sample_dt: f64,
+    ) -> Result<Motion> {
         let search = find_gaits(w, options);
         let Some(gait) = search.gaits.iter().find(|g| g.stable).or(search.gaits.first()) else {
             return Err(VisionError::Invalid {
@@ -103,7 +112,10 @@ impl Motion {
         };
         let traj = simulate(w, options, &gait.fixed_point.state, steps, w.step_time_limit(), Some(sample_dt));
         if !matches!(traj.outcome, Outcome::Completed { .. }) {
-            return Err(VisionError::Invalid { what: w.name().into(), reason: format!("the gait did not walk: {}", traj.outcome) });
+            return Err(VisionError::Invalid {
+                what: w.name().into(),
+                reason: format!("the gait did not walk: {}", traj.outcome),
+            });
         }
         Ok(Motion::new(w, &traj))
     }

@@ -32,7 +32,13 @@ impl Canvas {
     }
 
     pub fn from_image(img: &RgbImage) -> Canvas {
-        Canvas { width: img.width, height: img.height, x0: 0, y0: 0, data: img.data.iter().map(|&c| c as f32).collect() }
+        Canvas {
+            width: img.width,
+            height: img.height,
+            x0: 0,
+            y0: 0,
+            data: img.data.iter().map(|&c| c as f32).collect(),
+        }
     }
 
     /// A copy of the window `[x0, x1) x [y0, y1)` (clipped).
@@ -54,7 +60,8 @@ impl Canvas {
         for y in 0..win.height {
             let d = 3 * ((oy + y) * self.width + ox) as usize;
             let s = 3 * (y * win.width) as usize;
-            self.data[d..d + 3 * win.width as usize].copy_from_slice(&win.data[s..s + 3 * win.width as usize]);
+            self.data[d..d + 3 * win.width as usize]
+                .copy_from_slice(&win.data[s..s + 3 * win.width as usize]);
         }
     }
 
@@ -83,7 +90,12 @@ impl Canvas {
         if x1 < -1.0 || y1 < -1.0 || x0 > self.width as f64 || y0 > self.height as f64 {
             return None;
         }
-        Some((clip(x0.floor() - 1.0, self.width), clip(x1.ceil() + 1.0, self.width), clip(y0.floor() - 1.0, self.height), clip(y1.ceil() + 1.0, self.height)))
+        Some((
+            clip(x0.floor() - 1.0, self.width),
+            clip(x1.ceil() + 1.0, self.width),
+            clip(y0.floor() - 1.0, self.height),
+            clip(y1.ceil() + 1.0, self.height),
+        ))
     }
 
     /// A filled disc of radius `r` [px] at `c`.
@@ -102,7 +114,8 @@ impl Canvas {
     pub fn capsule(&mut self, a: [f64; 2], b: [f64; 2], width: f64, rgb: [u8; 3]) {
         let r = width / 2.0;
         let (a, b) = (self.local(a), self.local(b));
-        let Some((x0, x1, y0, y1)) = self.span(a[0].min(b[0]) - r, a[0].max(b[0]) + r, a[1].min(b[1]) - r, a[1].max(b[1]) + r)
+        let Some((x0, x1, y0, y1)) =
+            self.span(a[0].min(b[0]) - r, a[0].max(b[0]) + r, a[1].min(b[1]) - r, a[1].max(b[1]) + r)
         else {
             return;
         };

@@ -36,7 +36,8 @@ pub struct Faults {
 }
 
 impl Faults {
-    pub const NONE: Faults = Faults { noise: 0.0, blur: 0.0, light: 0.0, jpeg: None, distractor: false, seed: 1 };
+    pub const NONE: Faults =
+        Faults { noise: 0.0, blur: 0.0, light: 0.0, jpeg: None, distractor: false, seed: 1 };
 }
 
 /// What the camera looks like.
@@ -56,7 +57,14 @@ pub struct RenderOptions {
 impl Default for RenderOptions {
     /// Seed 002's 640x480 sensor at 60 frames per second.
     fn default() -> Self {
-        RenderOptions { width: 640, height: 480, fps: 60.0, marker_radius: 7.0, leg_width: 20.0, faults: Faults::NONE }
+        RenderOptions {
+            width: 640,
+            height: 480,
+            fps: 60.0,
+            marker_radius: 7.0,
+            leg_width: 20.0,
+            faults: Faults::NONE,
+        }
     }
 }
 
@@ -176,7 +184,8 @@ pub fn render(set: &MarkerSet, motion: &Motion, opts: &RenderOptions) -> Result<
         return Err(VisionError::BadFps { value: opts.fps, hint: String::new() });
     }
     let f = opts.faults;
-    if !(0.0..=100.0).contains(&f.noise) || !(0.0..=1.0).contains(&f.blur) || !(0.0..=0.9).contains(&f.light) {
+    if !(0.0..=100.0).contains(&f.noise) || !(0.0..=1.0).contains(&f.blur) || !(0.0..=0.9).contains(&f.light)
+    {
         return Err(VisionError::Invalid {
             what: "faults".into(),
             reason: format!(
@@ -188,7 +197,10 @@ pub fn render(set: &MarkerSet, motion: &Motion, opts: &RenderOptions) -> Result<
     if let Some(q) = f.jpeg
         && !(1..=100).contains(&q)
     {
-        return Err(VisionError::Invalid { what: "jpeg".into(), reason: format!("quality {q} is outside [1, 100]") });
+        return Err(VisionError::Invalid {
+            what: "jpeg".into(),
+            reason: format!("quality {q} is outside [1, 100]"),
+        });
     }
     let placed = place(set, motion)?;
     let half = f.blur / opts.fps / 2.0;
@@ -241,13 +253,19 @@ pub fn render(set: &MarkerSet, motion: &Motion, opts: &RenderOptions) -> Result<
 /// foot at the start of the second step (both on the ground).
 fn background(set: &MarkerSet, mpp: f64, opts: &RenderOptions, motion: &Motion) -> Canvas {
     let mut c = Canvas::new(opts.width, opts.height, WALL);
-    let ground = match (motion.index("near foot"), motion.index("far foot"), motion.steps.iter().position(|&s| s == 1)) {
+    let ground = match (
+        motion.index("near foot"),
+        motion.index("far foot"),
+        motion.steps.iter().position(|&s| s == 1),
+    ) {
         (Some(near), Some(far), Some(k)) => Some((motion.points[0][near], motion.points[k][far])),
         _ => None,
     };
     let (p, slope) = match ground {
         // mirrored in x and flipped in y, the pixel slope dy/dx equals the world's
-        Some((a, b)) if (b[0] - a[0]).abs() > 1e-9 => (set.to_pixels([-a[0], a[1]], mpp), (b[1] - a[1]) / (b[0] - a[0])),
+        Some((a, b)) if (b[0] - a[0]).abs() > 1e-9 => {
+            (set.to_pixels([-a[0], a[1]], mpp), (b[1] - a[1]) / (b[0] - a[0]))
+        }
         Some((a, _)) => (set.to_pixels([-a[0], a[1]], mpp), 0.0),
         None => (set.origin, 0.0),
     };
@@ -257,9 +275,15 @@ fn background(set: &MarkerSet, mpp: f64, opts: &RenderOptions, motion: &Motion) 
 
 /// The pixels `[x0, x1) x [y0, y1)` that the walker's points (and its legs' width) cover in
 /// any of `poses`.
-fn walker_window(poses: &[Vec<[f64; 2]>], set: &MarkerSet, mpp: f64, opts: &RenderOptions) -> Option<(u32, u32, u32, u32)> {
+fn walker_window(
+    poses: &[Vec<[f64; 2]>],
+    set: &MarkerSet,
+    mpp: f64,
+    opts: &RenderOptions,
+) -> Option<(u32, u32, u32, u32)> {
     let pad = opts.leg_width.max(2.0 * opts.marker_radius) + 3.0;
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut x0, mut x1, mut y0, mut y1) =
+        (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for p in poses.iter().flatten().filter(|p| p[0].is_finite() && p[1].is_finite()) {
         let q = set.to_pixels([-p[0], p[1]], mpp);
         (x0, x1, y0, y1) = (x0.min(q[0]), x1.max(q[0]), y0.min(q[1]), y1.max(q[1]));
@@ -268,7 +292,12 @@ fn walker_window(poses: &[Vec<[f64; 2]>], set: &MarkerSet, mpp: f64, opts: &Rend
         return None;
     }
     let clip = |v: f64, hi: u32| v.clamp(0.0, hi as f64) as u32;
-    let w = (clip(x0 - pad, opts.width), clip(y0 - pad, opts.height), clip(x1 + pad + 1.0, opts.width), clip(y1 + pad + 1.0, opts.height));
+    let w = (
+        clip(x0 - pad, opts.width),
+        clip(y0 - pad, opts.height),
+        clip(x1 + pad + 1.0, opts.width),
+        clip(y1 + pad + 1.0, opts.height),
+    );
     (w.0 < w.2 && w.1 < w.3).then_some(w)
 }
 
@@ -331,7 +360,8 @@ fn draw_walker(
 /// A spot far from every zone of the first zoned marker's colour, and that colour.
 fn distractor_spot(set: &MarkerSet, opts: &RenderOptions) -> Option<([f64; 2], [u8; 3])> {
     let m = set.markers.iter().find(|m| m.zone.is_some())?;
-    let zones: Vec<_> = set.markers.iter().filter(|k| k.rgb == m.rgb && k.hsv == m.hsv).filter_map(|k| k.zone).collect();
+    let zones: Vec<_> =
+        set.markers.iter().filter(|k| k.rgb == m.rgb && k.hsv == m.hsv).filter_map(|k| k.zone).collect();
     let margin = 3.0 * opts.marker_radius;
     let mut best: Option<([f64; 2], f64)> = None;
     let mut y = margin;

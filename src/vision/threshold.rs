@@ -16,7 +16,12 @@ impl ColourTest {
     #[inline(always)]
     pub fn matches(&self, p: &[u8]) -> bool {
         let (lo, hi) = (self.rgb.lo, self.rgb.hi);
-        let in_box = p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] && p[2] >= lo[2] && p[2] <= hi[2];
+        let in_box = p[0] >= lo[0]
+            && p[0] <= hi[0]
+            && p[1] >= lo[1]
+            && p[1] <= hi[1]
+            && p[2] >= lo[2]
+            && p[2] <= hi[2];
         in_box && self.hsv.is_none_or(|h| h.contains(hsv(p)))
     }
 }
@@ -45,7 +50,11 @@ pub fn hsv(p: &[u8]) -> [f64; 3] {
 impl HsvRange {
     /// Whether `[h, s, v]` lies in the range; a hue range with `h_min > h_max` wraps through 0.
     pub fn contains(&self, [h, s, v]: [f64; 3]) -> bool {
-        let hue = if self.h[0] <= self.h[1] { h >= self.h[0] && h <= self.h[1] } else { h >= self.h[0] || h <= self.h[1] };
+        let hue = if self.h[0] <= self.h[1] {
+            h >= self.h[0] && h <= self.h[1]
+        } else {
+            h >= self.h[0] || h <= self.h[1]
+        };
         hue && s >= self.s[0] && s <= self.s[1] && v >= self.v[0] && v <= self.v[1]
     }
 }

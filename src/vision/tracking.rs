@@ -73,11 +73,18 @@ pub fn track_source(source: &FrameSource, set: &MarkerSet, fps: Option<f64>) -> 
     if let Some(&m) = never.first() {
         let raw = detector.raw_counts(&first);
         let hint = if raw[m] > 0 {
-            format!(" (the first frame has {} blob(s) of its colour in its zone, all outside its area range {:?} px)", raw[m], set.markers[m].area)
+            format!(
+                " (the first frame has {} blob(s) of its colour in its zone, all outside its area range {:?} px)",
+                raw[m], set.markers[m].area
+            )
         } else {
             String::new()
         };
-        return Err(VisionError::NeverFound { marker: set.markers[m].name.clone(), frames: info.count, hint });
+        return Err(VisionError::NeverFound {
+            marker: set.markers[m].name.clone(),
+            frames: info.count,
+            hint,
+        });
     }
     finish(set, &candidates, info, fps, detect_seconds)
 }
@@ -96,7 +103,13 @@ pub fn track_images(frames: &[RgbImage], set: &MarkerSet, fps: f64) -> Result<Tr
     finish(set, &candidates, info, check_fps(fps, "")?, seconds)
 }
 
-fn finish(set: &MarkerSet, candidates: &[Vec<Vec<Blob>>], info: FrameInfo, fps: f64, detect_seconds: f64) -> Result<Tracking> {
+fn finish(
+    set: &MarkerSet,
+    candidates: &[Vec<Vec<Blob>>],
+    info: FrameInfo,
+    fps: f64,
+    detect_seconds: f64,
+) -> Result<Tracking> {
     let mut tracks = assign(set, candidates);
     let dropped: Vec<usize> = tracks.iter_mut().map(|t| drop_partial(t, set.limits.partial)).collect();
     let filled: Vec<usize> = tracks.iter_mut().map(|t| fill_gaps(t, &set.limits)).collect();
@@ -105,7 +118,9 @@ fn finish(set: &MarkerSet, candidates: &[Vec<Vec<Blob>>], info: FrameInfo, fps: 
         Scale::Markers { a, b, distance } => {
             let mut d: Vec<f64> = (0..info.count)
                 .filter(|&i| tracks[a].flags[i] == Flag::Found && tracks[b].flags[i] == Flag::Found)
-                .map(|i| (tracks[a].px[i][0] - tracks[b].px[i][0]).hypot(tracks[a].px[i][1] - tracks[b].px[i][1]))
+                .map(|i| {
+                    (tracks[a].px[i][0] - tracks[b].px[i][0]).hypot(tracks[a].px[i][1] - tracks[b].px[i][1])
+                })
                 .collect();
             if d.is_empty() {
                 return Err(VisionError::Invalid {
@@ -142,5 +157,15 @@ fn finish(set: &MarkerSet, candidates: &[Vec<Vec<Blob>>], info: FrameInfo, fps: 
             angle_series(&set.angles, &smooth, fps)
         }
     };
-    Ok(Tracking { info, fps, tracks, metres_per_pixel, origin: set.origin, angles, dropped, filled, detect_seconds })
+    Ok(Tracking {
+        info,
+        fps,
+        tracks,
+        metres_per_pixel,
+        origin: set.origin,
+        angles,
+        dropped,
+        filled,
+        detect_seconds,
+    })
 }
