@@ -21,12 +21,15 @@ mod models;
 mod passage;
 mod plot;
 mod progress;
+mod render;
 mod report;
 mod roughness;
 mod simulate;
 mod start;
 mod sweep;
 mod terrain;
+mod track;
+mod track_plot;
 
 pub use args::{AnimateArgs, Cli, Command, ReportArgs, RunArgs, SimulateArgs, WalkerArgs};
 pub use output::{finish_stdout, require_stdout};
@@ -51,6 +54,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),
         Command::Gait(a) => gait::run(&a),
+        Command::Render(a) => render::run(&a),
+        Command::Track(a) => track::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

@@ -178,38 +178,38 @@ fn compute<const N: usize, W: Walker<N>>(
         None => Vec::new(),
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", serde_json::to_string_pretty(&summary)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "{}: first passage by Monte Carlo on terrain {} (seed {})",
         w.name(),
         spec.terrain.roughness.describe(),
         spec.terrain.seed
     );
     let start: Vec<String> = names.iter().zip(spec.start).map(|(n, v)| format!("{n} = {v:.10}")).collect();
-    println!("  from {}: {}", the_gait(gait), start.join(", "));
-    println!(
+    outln!("  from {}: {}", the_gait(gait), start.join(", "));
+    outln!(
         "  walkers        {} ({} still walking after {} steps){}",
         stats.walkers,
         stats.censored,
         spec.max_steps,
         if resumed > 0 { format!(", {resumed} from the checkpoint") } else { String::new() }
     );
-    println!("  steps walked   {}", stats.steps);
+    outln!("  steps walked   {}", stats.steps);
     if stats.falls == 0 {
-        println!("  mean steps to failure: none fell; more than {} steps", stats.steps);
+        outln!("  mean steps to failure: none fell; more than {} steps", stats.steps);
     } else {
-        println!(
+        outln!(
             "  mean steps to failure  {:.2} (95% interval {:.2} to {:.2})",
             stats.mean, stats.ci_low, stats.ci_high
         );
     }
     for (cause, n) in &stats.causes {
-        println!("  {n:>8} fell ({}): {cause}", share(*n as f64, stats.walkers as f64));
+        outln!("  {n:>8} fell ({}): {cause}", share(*n as f64, stats.walkers as f64));
     }
     for p in written {
-        println!("plot: {}", p.display());
+        outln!("plot: {}", p.display());
     }
     Ok(())
 }

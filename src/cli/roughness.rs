@@ -264,7 +264,7 @@ fn compute<const N: usize, W: Walker<N>>(
                 "monte_carlo": p.mc_mean.map(|m| json!({"mean_steps_to_failure": finite(m), "ci95": [p.mc_low.map(finite), p.mc_high.map(finite)], "walkers": p.mc_walkers, "censored": p.mc_censored})),
             })).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string_pretty(&j)?);
+        outln!("{}", serde_json::to_string_pretty(&j)?);
         return Ok(());
     }
     let kind = match shape {
@@ -272,7 +272,7 @@ fn compute<const N: usize, W: Walker<N>>(
         Roughness::Uniform { .. } => "uniform",
         Roughness::Samples(_) => "measured samples, scaled",
     };
-    println!(
+    outln!(
         "{}: mean steps to failure against terrain roughness ({kind}), from {}",
         w.name(),
         the_gait(&gait.name)
@@ -284,7 +284,7 @@ fn compute<const N: usize, W: Walker<N>>(
     if mc {
         header.push_str("    Monte Carlo (95% interval)");
     }
-    println!("{header}");
+    outln!("{header}");
     let fmt = |v: f64| if v.is_finite() { format!("{v:.2}") } else { "inf".into() };
     for p in &points {
         let mut line = format!("  {:<10.5}", p.sd);
@@ -294,10 +294,10 @@ fn compute<const N: usize, W: Walker<N>>(
         if let (Some(m), Some(lo), Some(hi)) = (p.mc_mean, p.mc_low, p.mc_high) {
             let _ = write!(line, "    {:>10} ({} to {})", fmt(m), fmt(lo), fmt(hi));
         }
-        println!("{line}");
+        outln!("{line}");
     }
     for f in written {
-        println!("plot: {}", f.display());
+        outln!("plot: {}", f.display());
     }
     Ok(())
 }
