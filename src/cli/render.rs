@@ -152,6 +152,7 @@ fn film<const N: usize, W: Walker<N>>(
         integrator: "dop853".into(),
         dt: None,
         tol: None,
+        max_steps: ambler::num::DEFAULT_MAX_STEPS,
     })?;
     let motion = Motion::of_gait(w, options, a.steps, (1.0 / a.fps / 20.0).min(1e-3))?;
     Ok((w.name().to_string(), render(set, &motion, opts)?))

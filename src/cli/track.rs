@@ -131,6 +131,7 @@ fn model_comparison<const N: usize, W: Walker<N>>(
         integrator: "dop853".into(),
         dt: None,
         tol: None,
+        max_steps: ambler::num::DEFAULT_MAX_STEPS,
     })?;
     let video = tr.info.count as f64 / tr.fps;
     // one step to learn the period, then the steps the video needs
