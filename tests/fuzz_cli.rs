@@ -111,6 +111,88 @@ fn cases() -> Vec<Case> {
     }
     out.extend(walker_file_cases());
     out.extend(output_cases());
+    out.extend(vision_cases());
+    out
+}
+
+/// The sample marker set of `ambler render` and `ambler track`.
+const MARKERS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/markers/guilan-kneed.toml");
+
+/// `ambler render` with extreme options and hostile targets; `ambler track` with frames that
+/// are not frames and with mutated marker sets.
+fn vision_cases() -> Vec<Case> {
+    let mut out = Vec::new();
+    let render = |extra: &[&str]| {
+        let mut args = vec!["render", "guilan-kneed", "--markers", MARKERS, "--steps", "1", "--fps", "15"];
+        args.extend_from_slice(extra);
+        Case::new(&args)
+    };
+    for flag in ["--fps", "--noise", "--blur", "--light", "--steps", "--jpeg", "--seed"] {
+        for v in EXTREMES {
+            let mut c = render(&["--out", "f.gif", flag, v]);
+            c.outputs = vec!["f.gif".into()];
+            out.push(c);
+        }
+    }
+    for target in
+        [".", "/", "sub/", "missing/x.gif", "missing/frames", "/dev/null", "/dev/full", "x.bmp", "loop.gif"]
+    {
+        let mut c = render(&["--out", target, "--truth", "t.csv"]);
+        c.setup = vec![("sub/".into(), String::new()), ("loop.gif".into(), "@link:loop.gif".into())];
+        c.outputs = vec!["t.csv".into()];
+        out.push(c);
+    }
+    // the truth cannot be written: the frames are not written either
+    let mut c = render(&["--out", "f.gif", "--truth", "missing/t.csv"]);
+    c.outputs = vec!["f.gif".into()];
+    out.push(c);
+    let frames = |setup: Vec<(&str, &str)>, extra: &[&str]| {
+        let mut args = vec!["track", "frames", "--markers", MARKERS, "--fps", "60", "--out", "t.csv"];
+        args.extend_from_slice(extra);
+        let mut c = Case::new(&args);
+        c.setup = setup.into_iter().map(|(a, b)| (a.to_string(), b.to_string())).collect();
+        c.outputs = vec!["t.csv".into()];
+        c
+    };
+    out.push(frames(vec![], &[]));
+    out.push(frames(vec![("frames/", "")], &[]));
+    out.push(frames(vec![("frames/", ""), ("frames/frame_0.png", "not a png")], &[]));
+    out.push(frames(vec![("frames", "@fifo")], &[]));
+    out.push(frames(vec![("frames", "@link:/dev/zero")], &[]));
+    out.push(frames(vec![("frames", "GIF89a")], &[]));
+    out.push(frames(vec![("frames", "not a video")], &["--fill", "cubic"]));
+    for v in EXTREMES {
+        out.push(frames(vec![("frames/", "")], &["--fps", v]));
+    }
+    // mutated marker sets
+    let text = std::fs::read_to_string(MARKERS).expect("the sample marker set");
+    let lines: Vec<&str> = text.lines().filter(|l| !l.trim_start().starts_with('#')).collect();
+    let mut rng = Rng(0x15);
+    for _ in 0..40 {
+        let mut l: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
+        let k = rng.below(l.len());
+        match rng.below(4) {
+            0 => {
+                l.remove(k);
+            }
+            1 => {
+                if let Some((key, _)) = l[k].clone().split_once('=') {
+                    l[k] = format!("{key}= {}", EXTREMES[rng.below(EXTREMES.len())]);
+                }
+            }
+            2 => {
+                if let Some((key, _)) = l[k].clone().split_once('=') {
+                    let v = EXTREMES[rng.below(EXTREMES.len())];
+                    l[k] = format!("{key}= [{v}, {v}, {v}, {v}, {v}, {v}]");
+                }
+            }
+            _ => l.truncate(k),
+        }
+        let mut c = Case::new(&["track", "frames", "--markers", "m.toml", "--fps", "60", "--out", "t.csv"]);
+        c.setup = vec![("m.toml".into(), l.join("\n")), ("frames/".into(), String::new())];
+        c.outputs = vec!["t.csv".into()];
+        out.push(c);
+    }
     out
 }
 
@@ -411,6 +493,16 @@ fn issue_12_fuzz_the_command_line() {
         let mut rest: Vec<Case> =
             all.iter().filter(|c| c.args[0] == "cycle" || c.args[0] == "simulate").cloned().collect();
         let mut picked: Vec<Case> = output_cases();
+        // the vision verbs: every hostile target, and a sample of the rest
+        let vision = vision_cases();
+        let sample = vision.len() / 4;
+        picked.extend(vision.iter().filter(|c| c.args.iter().any(|a| a == "--truth")).cloned());
+        let mut others: Vec<Case> =
+            vision.into_iter().filter(|c| !c.args.iter().any(|a| a == "--truth")).collect();
+        for _ in 0..sample {
+            let k = rng.below(others.len());
+            picked.push(others.swap_remove(k));
+        }
         while picked.len() < n && !rest.is_empty() {
             let k = rng.below(rest.len());
             picked.push(rest.swap_remove(k));

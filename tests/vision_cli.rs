@@ -135,6 +135,7 @@ fn a_gif_and_a_video_give_their_own_frame_rate() {
         return;
     }
     let mp4 = dir.join("walk.mp4");
+    let truth = dir.join("truth.csv");
     let o = ambler(&[
         "render",
         "guilan-kneed",
@@ -142,17 +143,62 @@ fn a_gif_and_a_video_give_their_own_frame_rate() {
         MARKERS,
         "--out",
         mp4.to_str().unwrap(),
+        "--truth",
+        truth.to_str().unwrap(),
         "--steps",
         "1",
         "--fps",
         "30",
     ]);
     assert!(o.status.success(), "{:?}", text(&o));
-    let o = ambler(&["track", mp4.to_str().unwrap(), "--markers", MARKERS, "--compare", "guilan-kneed"]);
+    let csv = dir.join("mp4.csv");
+    let o = ambler(&[
+        "track",
+        mp4.to_str().unwrap(),
+        "--markers",
+        MARKERS,
+        "--out",
+        csv.to_str().unwrap(),
+        "--compare",
+        "guilan-kneed",
+    ]);
     let (so, se) = text(&o);
     assert!(o.status.success(), "{so}{se}");
     assert!(so.contains("at 30 fps (the file's rate)"), "{so}");
-    assert!(so.contains("    0 ") || so.contains("found"), "{so}");
+    // the decoded video holds the rendered markers: every marker found where it was drawn
+    let (truth, tracked) = (columns(&truth), columns(&csv));
+    assert_eq!(truth["frame"].len(), tracked["frame"].len(), "frames in and out");
+    for m in ["hip", "near_knee", "near_ankle", "far_knee", "far_ankle"] {
+        let mut errors = Vec::new();
+        for (i, flag) in tracked[&format!("{m}_flag")].iter().enumerate() {
+            if flag == "found" {
+                let d = |c: &str| {
+                    let key = format!("{m}_{c}_px");
+                    tracked[&key][i].parse::<f64>().unwrap() - truth[&key][i].parse::<f64>().unwrap()
+                };
+                errors.push(d("x").hypot(d("y")));
+            }
+        }
+        let rms = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
+        println!("{m}: found in {} frames, RMS distance from the drawn centre {rms:.3} px", errors.len());
+        assert!(errors.len() * 4 >= truth["frame"].len() * 3, "{m}: found in only {} frames", errors.len());
+        assert!(rms < 0.3, "{m}: RMS {rms} px from the drawn centres");
+    }
+}
+
+/// A CSV file's columns by name.
+fn columns(path: &Path) -> std::collections::HashMap<String, Vec<String>> {
+    let body = std::fs::read_to_string(path).unwrap();
+    let mut lines = body.lines();
+    let head: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let mut cols: std::collections::HashMap<String, Vec<String>> =
+        head.iter().map(|h| (h.clone(), Vec::new())).collect();
+    for l in lines {
+        for (h, v) in head.iter().zip(l.split(',')) {
+            cols.get_mut(h).unwrap().push(v.to_string());
+        }
+    }
+    cols
 }
 
 #[test]

@@ -5,6 +5,7 @@
 //! markers hidden behind the near leg as the legs cross.
 
 use ambler::num::Options;
+use ambler::vision::compare::compare;
 use ambler::vision::markerset::FillMethod;
 use ambler::vision::{
     Faults, Flag, MarkerSet, Motion, RenderOptions, Rendered, Tracking, render, track_images,
@@ -23,14 +24,20 @@ fn marker_set() -> MarkerSet {
 const FAULTS: Faults =
     Faults { noise: 4.0, blur: 0.5, light: 0.3, jpeg: Some(90), distractor: true, seed: 7 };
 
-/// The faulty video of three steps (rendered once for all tests).
+/// Three steps of the walker (simulated once for all tests).
+fn motion() -> &'static Motion {
+    static M: OnceLock<Motion> = OnceLock::new();
+    M.get_or_init(|| {
+        let w = build("guilan-kneed", &[]).expect("built-in");
+        ambler::with_walker!(&w, w => Motion::of_gait(w, Options::default(), 3, 2e-4)).expect("walks")
+    })
+}
+
+/// The faulty video of the three steps (rendered once for all tests).
 fn video() -> &'static Rendered {
     static V: OnceLock<Rendered> = OnceLock::new();
     V.get_or_init(|| {
-        let w = build("guilan-kneed", &[]).expect("built-in");
-        let motion =
-            ambler::with_walker!(&w, w => Motion::of_gait(w, Options::default(), 3, 2e-4)).expect("walks");
-        render(&marker_set(), &motion, &RenderOptions { faults: FAULTS, ..RenderOptions::default() })
+        render(&marker_set(), motion(), &RenderOptions { faults: FAULTS, ..RenderOptions::default() })
             .expect("frames")
     })
 }
@@ -111,30 +118,43 @@ fn issue_15_angles_visible_within_0_3_deg_and_filled_within_1_deg() {
     }
 }
 
-/// Seed 002's linear regression against the cubic spline on the same gaps: a line through
-/// the frames beside a 7-frame gap in mid-swing misses the curve (measured: about 1.5 deg RMS
-/// on the far thigh), the spline follows it (about 0.6 deg); the 1 deg goal holds for the
-/// spline, the default.
+/// Seed 002's linear regression against the same regression with a cubic (the marker set's
+/// fill) and the natural spline, on the same gaps: a line through the frames beside a gap in
+/// mid-swing misses the curve, the cubic and the spline follow it (measured: far thigh about
+/// 1.5 deg RMS for the line before the sightings at the gaps' edges were dropped, 0.1 deg
+/// for the cubic after).
 #[test]
-fn issue_15_seed_002_linear_regression_fill_against_the_spline() {
+fn issue_15_seed_002_linear_regression_fill_against_the_cubic_and_the_spline() {
     let v = video();
     let mut set = marker_set();
+    assert_eq!(set.limits.fill, FillMethod::Cubic);
+    let cubic = track_images(&v.frames, &set, v.fps).expect("tracked");
+    set.limits.fill = FillMethod::Spline;
     let spline = track_images(&v.frames, &set, v.fps).expect("tracked");
     set.limits.fill = FillMethod::Linear;
     let linear = track_images(&v.frames, &set, v.fps).expect("tracked");
     for (k, a) in set.angles.iter().enumerate() {
         let (lin, n) = angle_rms(&linear, v, k, Flag::Filled);
+        let (cub, _) = angle_rms(&cubic, v, k, Flag::Filled);
         let (spl, _) = angle_rms(&spline, v, k, Flag::Filled);
-        println!("{}: {n} filled frames, RMS linear regression {lin:.4} deg, spline {spl:.4} deg", a.name);
+        println!(
+            "{}: {n} filled frames, RMS linear regression {lin:.4} deg, cubic {cub:.4} deg, spline {spl:.4} deg",
+            a.name
+        );
         if n > 0 {
             assert!(lin < 2.5, "{}: linear regression RMS {lin} deg", a.name);
-            assert!(spl < lin, "{}: the spline ({spl}) should beat the line ({lin})", a.name);
+            assert!(
+                cub < lin && spl < lin,
+                "{}: the cubic ({cub}) and the spline ({spl}) should beat the line ({lin})",
+                a.name
+            );
+            assert!(cub < 1.0 && spl < 1.0, "{}: cubic {cub}, spline {spl} deg", a.name);
         }
     }
 }
 
 #[test]
-fn issue_15_rates_within_2_percent_of_peak_on_the_near_leg() {
+fn issue_15_rates_within_2_percent_of_peak_seen_and_through_gaps() {
     let v = video();
     let mut set = marker_set();
     // raw five-point differences of the positions
@@ -153,22 +173,50 @@ fn issue_15_rates_within_2_percent_of_peak_on_the_near_leg() {
             100.0 * e,
             100.0 * e_all
         );
-        let hidden = smooth.angles[k].flags.iter().any(|f| *f == Flag::Filled);
-        if !hidden {
-            // the near leg, never hidden: the issue's goal
-            assert!(n > v.frames.len() / 3, "{}: only {n} frames away from impacts", a.name);
+        // every angle over all the frames away from impacts, filled gaps included: the issue's
+        // 2 % of the peak rate (measured: near 0.66 / 0.32 %, far 1.72 / 0.5 %)
+        assert!(n_all > v.frames.len() / 3, "{}: only {n_all} frames away from impacts", a.name);
+        assert!(e_all < 0.02, "{}: rate RMS error {:.2} % of the peak rate", a.name, 100.0 * e_all);
+        if !smooth.angles[k].flags.contains(&Flag::Filled) {
             assert!(e < 0.02, "{}: rate RMS error {:.2} % of the peak rate", a.name, 100.0 * e);
-        } else {
-            // the far leg: NOT within the 2 % goal. Measured 2.3 % (far thigh) on the frames
-            // seen around the stencil and 5.3 % with the filled gaps: the sightings just
-            // before and after a gap are partly covered (area above the `partial` cut) and the
-            // spline's slope in the gap is not the leg's. This bound guards the present state.
-            assert!(
-                e_all < 0.06,
-                "{}: rate RMS error {:.2} % of the peak rate with gaps",
-                a.name,
-                100.0 * e_all
-            );
+        }
+        // NOT asserted: the far thigh on the 28 frames whose whole filter reach is seen
+        // (a subset of the frames above) is at 2.4 %
+    }
+}
+
+/// Item 6: the model is lined up with the camera to within half a frame. The camera starts
+/// `skip` frames into the filmed gait, and each frame shows the gait at the middle of its
+/// exposure, so the model's time is the camera's plus `(skip + blur / 2) / fps`.
+#[test]
+fn issue_15_model_against_camera_aligned_within_half_a_frame() {
+    let v = video();
+    let set = marker_set();
+    for skip in [0, 17, 40] {
+        let tr = track_images(&v.frames[skip..], &set, v.fps).expect("tracked");
+        let c = compare(&set, &tr, motion()).expect("compared");
+        let expected = (skip as f64 + FAULTS.blur / 2.0) / v.fps;
+        println!(
+            "skip {skip}: shift {:.5} s, expected {expected:.5} s ({:+.3} frames); RMS {:?} rad",
+            c.shift,
+            (c.shift - expected) * v.fps,
+            c.rms
+        );
+        assert!(
+            (c.shift - expected).abs() < 0.5 / v.fps,
+            "skip {skip}: shift {} s, expected {expected} s",
+            c.shift
+        );
+        assert!(c.rms.iter().all(|r| r.to_degrees() < 0.5), "{:?}", c.rms);
+        let step = c.step.as_ref().expect("a whole step inside the video");
+        for k in 0..set.angles.len() {
+            for (t, m) in step.tracked[k].iter().zip(&step.model[k]) {
+                assert!(
+                    (t - m).abs().to_degrees() < 1.0,
+                    "{}: tracked {t} against model {m}",
+                    set.angles[k].name
+                );
+            }
         }
     }
 }

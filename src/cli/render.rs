@@ -1,7 +1,7 @@
 //! `ambler render MODEL --markers SET.toml --out DIR|FILE.gif|FILE.mp4`: the synthetic camera,
 //! a walker's gait drawn as frames with coloured markers and a camera's faults, with the truth.
 
-use super::output::write_atomic;
+use super::output::{check_targets, write_atomic};
 use super::{WalkerArgs, integrator_options};
 use ambler::vision::csv::truth_csv;
 use ambler::vision::encode::{gif_bytes, png_frames};
@@ -67,7 +67,7 @@ fn target(out: &Path) -> Result<Target> {
     match out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         None => Ok(Target::Folder),
         Some("gif") => Ok(Target::Gif),
-        Some("mp4" | "mkv" | "avi" | "mov" | "webm") => Ok(Target::Video),
+        Some("mp4" | "mkv" | "avi" | "mov") => Ok(Target::Video),
         Some(other) => bail!(
             "--out {}: '.{other}' is not a frame format; give a folder (PNG frames), FILE.gif or FILE.mp4",
             out.display()
@@ -89,6 +89,8 @@ pub fn run(a: &RenderArgs) -> Result<()> {
             a.out.display()
         );
     }
+    let file_out = if matches!(kind, Target::Folder) { None } else { Some(a.out.as_path()) };
+    check_targets([file_out, a.truth.as_deref()])?;
     let set = MarkerSet::load(&a.markers)?;
     let walker = build(&a.model, &a.set)?;
     let faults = Faults {
@@ -158,76 +160,61 @@ fn film<const N: usize, W: Walker<N>>(
     Ok((w.name().to_string(), render(set, &motion, opts)?))
 }
 
-/// Write the frames whole or not at all: a folder is filled beside its final name and then
-/// renamed into place (replacing an earlier folder of frames only).
+/// Write the frames through the run's transaction, so that they are put in place with its
+/// other files or not at all: a GIF or a folder of PNG frames directly, a video encoded by
+/// ffmpeg into a temporary file and then staged.
 fn write_frames(kind: &Target, out: &Path, r: &Rendered) -> Result<()> {
     match kind {
         Target::Gif => write_atomic(out, &gif_bytes(&r.frames, r.fps)?),
         Target::Video => {
-            let dir = match out.parent() {
-                Some(d) if !d.as_os_str().is_empty() => d,
-                _ => Path::new("."),
-            };
-            if !dir.is_dir() {
-                bail!("cannot write {}: the folder {} does not exist", out.display(), dir.display());
-            }
             let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("mp4");
-            let tmp = dir.join(format!(
-                ".{}.tmp{}.{ext}",
-                out.file_name().unwrap_or_default().to_string_lossy(),
-                std::process::id()
-            ));
-            let result = write_video(&tmp, &r.frames, r.fps).map_err(anyhow::Error::from).and_then(|_| {
-                std::fs::rename(&tmp, out).with_context(|| format!("cannot write {}", out.display()))
-            });
-            if result.is_err() {
-                let _ = std::fs::remove_file(&tmp);
-            }
-            result
+            let tmp = std::env::temp_dir().join(format!("ambler-render-{}.{ext}", std::process::id()));
+            let encoded = write_video(&tmp, &r.frames, r.fps)
+                .map_err(anyhow::Error::from)
+                .and_then(|()| std::fs::read(&tmp).with_context(|| format!("cannot read {}", tmp.display())));
+            let _ = std::fs::remove_file(&tmp);
+            write_atomic(out, &encoded?)
         }
         Target::Folder => write_folder(out, r),
     }
 }
 
+/// The frames as `frame_00000.png`, ... in the folder `out` (created if missing); the frames
+/// of an earlier, longer film there are removed when the new ones are in place.
 fn write_folder(out: &Path, r: &Rendered) -> Result<()> {
+    let is_frame = |name: &str| name.starts_with("frame_") && name.ends_with(".png");
+    let mut old = Vec::new();
     if out.exists() {
-        let ours = std::fs::read_dir(out)
+        let entries: Vec<_> = std::fs::read_dir(out)
             .with_context(|| format!("cannot read {}", out.display()))?
             .filter_map(|e| e.ok())
-            .all(|e| e.file_name().to_string_lossy().starts_with("frame_") && e.path().is_file());
+            .collect();
+        let ours = entries.iter().all(|e| is_frame(&e.file_name().to_string_lossy()) && e.path().is_file());
         if !out.is_dir() || !ours {
             bail!(
                 "--out {}: exists and is not a folder of frames written by ambler render; remove it or choose another",
                 out.display()
             );
         }
-    }
-    let name = out.file_name().with_context(|| format!("{} is not a folder path", out.display()))?;
-    let parent = match out.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    if !parent.is_dir() {
-        bail!("cannot write {}: the folder {} does not exist", out.display(), parent.display());
-    }
-    let tmp = parent.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
-    let result = (|| -> Result<()> {
-        std::fs::create_dir(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
-        for (i, png) in png_frames(&r.frames)?.iter().enumerate() {
-            write_atomic(&tmp.join(format!("frame_{i:05}.png")), png)?;
+        old = entries.iter().map(|e| e.path()).collect();
+    } else {
+        let parent = match out.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        if !parent.is_dir() {
+            bail!("cannot write {}: the folder {} does not exist", out.display(), parent.display());
         }
-        if out.exists() {
-            let old = parent.join(format!(".{}.old{}", name.to_string_lossy(), std::process::id()));
-            std::fs::rename(out, &old)?;
-            std::fs::rename(&tmp, out)?;
-            let _ = std::fs::remove_dir_all(&old);
-        } else {
-            std::fs::rename(&tmp, out)?;
-        }
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_dir_all(&tmp);
+        std::fs::create_dir(out).with_context(|| format!("cannot create the folder {}", out.display()))?;
     }
-    result.with_context(|| format!("cannot write the frames to {}", out.display()))
+    let mut new = Vec::new();
+    for (i, png) in png_frames(&r.frames)?.iter().enumerate() {
+        let p = out.join(format!("frame_{i:05}.png"));
+        write_atomic(&p, png)?;
+        new.push(p);
+    }
+    for p in old.into_iter().filter(|p| !new.contains(p)) {
+        ambler::io::Transaction::remove_after_commit(&p);
+    }
+    Ok(())
 }

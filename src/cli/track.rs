@@ -26,7 +26,8 @@ pub struct TrackArgs {
     /// Frames per second (overrides the file's rate; needed for a folder of frames).
     #[arg(long)]
     pub fps: Option<f64>,
-    /// Gap filling: linear (seed 002's regression), spline or none (overrides the set's).
+    /// Gap filling: linear (seed 002's regression), cubic (the same with a cubic), spline or
+    /// none (overrides the set's).
     #[arg(long)]
     pub fill: Option<String>,
     /// Write the per-frame CSV here.
@@ -50,7 +51,7 @@ pub struct TrackArgs {
 pub fn run(a: &TrackArgs) -> Result<()> {
     let mut set = MarkerSet::load(&a.markers)?;
     if let Some(f) = &a.fill {
-        let Some(m) = FillMethod::parse(f) else { bail!("--fill {f}: choose linear, spline or none") };
+        let Some(m) = FillMethod::parse(f) else { bail!("--fill {f}: choose linear, cubic, spline or none") };
         set.limits.fill = m;
     }
     if !a.set.is_empty() && a.compare.is_none() {
@@ -175,7 +176,13 @@ fn print_summary(a: &TrackArgs, set: &MarkerSet, tr: &Tracking) {
     outln!();
     outln!(
         "{:<14} {:>6} {:>7} {:>6}  {:>10} {:>10} {:>14}",
-        "angle", "found", "filled", "lost", "min [rad]", "max [rad]", "max |rate| [rad/s]"
+        "angle",
+        "found",
+        "filled",
+        "lost",
+        "min [rad]",
+        "max [rad]",
+        "max |rate| [rad/s]"
     );
     for a in &tr.angles {
         let (f, fi, l) = counts(&a.flags);

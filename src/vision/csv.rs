@@ -1,5 +1,6 @@
 //! CSV tables of a tracking run and of a rendered truth: one row per frame, `time_s` first,
-//! each column named with its unit; NaN where a value is missing, with the flag saying why.
+//! each column named with its unit; a value that is missing (a lost marker, a rate whose
+//! five-point stencil meets a gap) is an empty field, with the flag saying why.
 
 use super::markerset::MarkerSet;
 use super::render::Rendered;
@@ -26,18 +27,39 @@ pub fn tracking_csv(tr: &Tracking) -> String {
         for t in &tr.tracks {
             let p = t.px[i];
             let m = [(p[0] - origin[0]) * mpp, (origin[1] - p[1]) * mpp];
-            let _ = write!(s, ",{:.4},{:.4},{:.6},{:.6},{}", p[0], p[1], m[0], m[1], t.flags[i].name());
+            let _ = write!(
+                s,
+                ",{},{},{},{},{}",
+                field(p[0], 4),
+                field(p[1], 4),
+                field(m[0], 6),
+                field(m[1], 6),
+                t.flags[i].name()
+            );
         }
         for a in &tr.angles {
-            let _ = write!(s, ",{:.6},{:.5},{:.4},{}", a.angle[i], a.rate[i], a.acc[i], a.flags[i].name());
+            let _ = write!(
+                s,
+                ",{},{},{},{}",
+                field(a.angle[i], 6),
+                field(a.rate[i], 5),
+                field(a.acc[i], 4),
+                a.flags[i].name()
+            );
         }
         s.push('\n');
     }
     s
 }
 
-/// The truth of a rendered video: `time_s` (mid-exposure), each marker's `x_px, y_px`, each
-/// angle's `rad, rate_rad_s`.
+/// `v` with `digits` decimals, or nothing if it is not finite.
+fn field(v: f64, digits: usize) -> String {
+    if v.is_finite() { format!("{v:.digits$}") } else { String::new() }
+}
+
+/// The truth of a rendered video: `time_s` (the camera's clock, frame i at i / fps, as
+/// `ambler track` counts it), each marker's `x_px, y_px` and each angle's `rad, rate_rad_s`
+/// at the middle of the frame's exposure.
 pub fn truth_csv(r: &Rendered, set: &MarkerSet) -> String {
     let mut s = String::from("frame,time_s");
     for m in &set.markers {
@@ -50,10 +72,10 @@ pub fn truth_csv(r: &Rendered, set: &MarkerSet) -> String {
     for i in 0..r.frames.len() {
         let _ = write!(s, "{i},{:.6}", i as f64 / r.fps);
         for m in &r.markers {
-            let _ = write!(s, ",{:.4},{:.4}", m[i][0], m[i][1]);
+            let _ = write!(s, ",{},{}", field(m[i][0], 4), field(m[i][1], 4));
         }
         for k in 0..set.angles.len() {
-            let _ = write!(s, ",{:.6},{:.5}", r.angles[k][i], r.rates[k][i]);
+            let _ = write!(s, ",{},{}", field(r.angles[k][i], 6), field(r.rates[k][i], 5));
         }
         s.push('\n');
     }

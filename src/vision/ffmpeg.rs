@@ -107,7 +107,7 @@ impl VideoReader {
     }
 
     /// The next frame, or `None` at the end of the stream.
-    pub fn next(&mut self) -> Result<Option<RgbImage>> {
+    pub fn next_frame(&mut self) -> Result<Option<RgbImage>> {
         let mut data = vec![0u8; 3 * self.width as usize * self.height as usize];
         let mut got = 0;
         while got < data.len() {

@@ -118,12 +118,12 @@ impl FrameSource {
             FrameSource::Gif(path) => {
                 let mut gif = GifFrames::open(path)?;
                 let fps = gif.fps;
-                batched(path, || gif.next(), &f, fps)
+                batched(path, || gif.next_frame(), &f, fps)
             }
             FrameSource::Video(path) => {
                 let mut video = ffmpeg::VideoReader::open(path)?;
                 let fps = video.fps;
-                batched(path, || video.next(), &f, fps)
+                batched(path, || video.next_frame(), &f, fps)
             }
         }
     }
@@ -132,11 +132,11 @@ impl FrameSource {
     pub fn first(&self) -> Result<RgbImage> {
         match self {
             FrameSource::Folder { files, .. } => read_frame(&files[0]),
-            FrameSource::Gif(path) => {
-                GifFrames::open(path)?.next()?.ok_or_else(|| VisionError::NoFrames { path: path.clone() })
-            }
+            FrameSource::Gif(path) => GifFrames::open(path)?
+                .next_frame()?
+                .ok_or_else(|| VisionError::NoFrames { path: path.clone() }),
             FrameSource::Video(path) => ffmpeg::VideoReader::open(path)?
-                .next()?
+                .next_frame()?
                 .ok_or_else(|| VisionError::NoFrames { path: path.clone() }),
         }
     }
@@ -272,7 +272,7 @@ impl GifFrames {
         Ok(g)
     }
 
-    fn next(&mut self) -> Result<Option<RgbImage>> {
+    fn next_frame(&mut self) -> Result<Option<RgbImage>> {
         match self.first.take() {
             Some(f) => Ok(Some(f)),
             None => self.read(),

@@ -103,6 +103,9 @@ pub enum Scale {
 pub enum FillMethod {
     /// Seed 002's linear regression on the frames beside the gap.
     Linear,
+    /// The same regression with a cubic: the least-squares cubic through the frames beside
+    /// the gap, which follows a swinging leg's curve where a line cannot.
+    Cubic,
     /// A cubic spline through the frames beside the gap.
     Spline,
     /// No filling: hidden frames stay gaps.
@@ -113,6 +116,7 @@ impl FillMethod {
     pub fn parse(s: &str) -> Option<FillMethod> {
         match s {
             "linear" => Some(FillMethod::Linear),
+            "cubic" => Some(FillMethod::Cubic),
             "spline" => Some(FillMethod::Spline),
             "none" => Some(FillMethod::None),
             _ => None,
@@ -121,6 +125,7 @@ impl FillMethod {
     pub fn name(self) -> &'static str {
         match self {
             FillMethod::Linear => "linear",
+            FillMethod::Cubic => "cubic",
             FillMethod::Spline => "spline",
             FillMethod::None => "none",
         }
@@ -396,9 +401,9 @@ fn limits(r: &RawLimits, bad: &dyn Fn(String) -> VisionError) -> Result<Tracking
             "tracking.fill_support = {fill_support} frames is outside its valid range [2, 100]"
         )));
     }
-    let fill_name = r.fill.as_deref().unwrap_or("spline");
+    let fill_name = r.fill.as_deref().unwrap_or("cubic");
     let Some(fill) = FillMethod::parse(fill_name) else {
-        return Err(bad(format!("tracking.fill = '{fill_name}': choose linear, spline or none")));
+        return Err(bad(format!("tracking.fill = '{fill_name}': choose linear, cubic, spline or none")));
     };
     let partial = r.partial.unwrap_or(0.8);
     if !(0.0..1.0).contains(&partial) {

@@ -76,8 +76,8 @@ impl Canvas {
             return;
         }
         let i = 3 * (y as usize * self.width as usize + x as usize);
-        for c in 0..3 {
-            self.data[i + c] += a * (rgb[c] as f32 - self.data[i + c]);
+        for (d, c) in self.data[i..i + 3].iter_mut().zip(rgb) {
+            *d += a * (c as f32 - *d);
         }
     }
 

@@ -105,9 +105,18 @@ pub fn assign(set: &MarkerSet, candidates: &[Vec<Vec<Blob>>]) -> Vec<Track> {
     tracks
 }
 
-/// Drop the sightings whose blob is smaller than `fraction` of the marker's median blob: a
-/// marker partly behind the other leg has its centroid pulled off its centre. Returns how
-/// many were dropped.
+/// A sighting beside a gap whose blob is smaller than this fraction of its neighbours' median
+/// is taken as the edge of the occlusion: the near leg already covers part of it.
+pub const EDGE_FRACTION: f64 = 0.95;
+
+/// Frames each side whose sightings give a sighting's neighbours' median area.
+const EDGE_NEIGHBOURS: usize = 12;
+
+/// Drop the sightings whose centroid is pulled off the marker's centre because the blob is
+/// partly hidden: those smaller than `fraction` of the marker's median blob, and then, at the
+/// edges of each gap, repeatedly, those smaller than [`EDGE_FRACTION`] of the median of the
+/// sightings within [`EDGE_NEIGHBOURS`] frames (a local median, so that lighting across the
+/// picture does not count). Returns how many were dropped.
 pub fn drop_partial(track: &mut Track, fraction: f64) -> usize {
     let mut areas: Vec<f64> = track.area.iter().copied().filter(|a| a.is_finite()).collect();
     if areas.is_empty() || fraction <= 0.0 {
@@ -115,13 +124,44 @@ pub fn drop_partial(track: &mut Track, fraction: f64) -> usize {
     }
     areas.sort_by(f64::total_cmp);
     let median = areas[areas.len() / 2];
-    let mut dropped = 0;
-    for i in 0..track.flags.len() {
+    let n = track.flags.len();
+    let mut dropped = Vec::new();
+    for i in 0..n {
         if track.flags[i] == Flag::Found && track.area[i] < fraction * median {
-            track.flags[i] = Flag::Lost;
-            track.px[i] = [f64::NAN; 2];
-            dropped += 1;
+            dropped.push(i);
         }
     }
-    dropped
+    for &i in &dropped {
+        track.flags[i] = Flag::Lost;
+    }
+    let seen = |t: &Track, i: usize| t.flags[i] == Flag::Found;
+    loop {
+        let edges: Vec<usize> = (0..n)
+            .filter(|&i| seen(track, i))
+            .filter(|&i| (i > 0 && !seen(track, i - 1)) || (i + 1 < n && !seen(track, i + 1)))
+            .filter(|&i| {
+                let mut near: Vec<f64> = (i.saturating_sub(EDGE_NEIGHBOURS)
+                    ..(i + EDGE_NEIGHBOURS + 1).min(n))
+                    .filter(|&j| j != i && seen(track, j))
+                    .map(|j| track.area[j])
+                    .collect();
+                if near.is_empty() {
+                    return false;
+                }
+                near.sort_by(f64::total_cmp);
+                track.area[i] < EDGE_FRACTION * near[near.len() / 2]
+            })
+            .collect();
+        if edges.is_empty() {
+            break;
+        }
+        for &i in &edges {
+            track.flags[i] = Flag::Lost;
+        }
+        dropped.extend(edges);
+    }
+    for &i in &dropped {
+        track.px[i] = [f64::NAN; 2];
+    }
+    dropped.len()
 }

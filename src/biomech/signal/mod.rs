@@ -8,4 +8,4 @@ pub mod interp;
 pub mod resample;
 
 pub use butterworth::{Filtered, PassStart, lowpass, lowpass_with_gaps};
-pub use gaps::{GapFill, fill_gaps};
+pub use gaps::{GapFill, NaturalSpline, fill_gaps, least_squares_line, least_squares_polynomial};
