@@ -120,9 +120,8 @@ fn issue_15_angles_visible_within_0_3_deg_and_filled_within_1_deg() {
 
 /// Seed 002's linear regression against the same regression with a cubic (the marker set's
 /// fill) and the natural spline, on the same gaps: a line through the frames beside a gap in
-/// mid-swing misses the curve, the cubic and the spline follow it (measured: far thigh about
-/// 1.5 deg RMS for the line before the sightings at the gaps' edges were dropped, 0.1 deg
-/// for the cubic after).
+/// mid-swing misses the curve, the cubic and the spline follow it (measured, far thigh: 1.73
+/// deg RMS for the line, 0.085 deg for the cubic, 0.16 deg for the spline).
 #[test]
 fn issue_15_seed_002_linear_regression_fill_against_the_cubic_and_the_spline() {
     let v = video();
@@ -174,7 +173,7 @@ fn issue_15_rates_within_2_percent_of_peak_seen_and_through_gaps() {
             100.0 * e_all
         );
         // every angle over all the frames away from impacts, filled gaps included: the issue's
-        // 2 % of the peak rate (measured: near 0.66 / 0.32 %, far 1.72 / 0.5 %)
+        // 2 % of the peak rate (measured: near thigh and shank 0.66 / 0.32 %, far 1.72 / 0.54 %)
         assert!(n_all > v.frames.len() / 3, "{}: only {n_all} frames away from impacts", a.name);
         assert!(e_all < 0.02, "{}: rate RMS error {:.2} % of the peak rate", a.name, 100.0 * e_all);
         if !smooth.angles[k].flags.contains(&Flag::Filled) {

@@ -2,7 +2,6 @@
 //! a walker's gait drawn as frames with coloured markers and a camera's faults, with the truth.
 
 use super::output::{check_targets, write_atomic};
-use super::{WalkerArgs, integrator_options};
 use ambler::vision::csv::truth_csv;
 use ambler::vision::encode::{gif_bytes, png_frames};
 use ambler::vision::ffmpeg::write_video;
@@ -148,14 +147,8 @@ fn film<const N: usize, W: Walker<N>>(
     a: &RenderArgs,
     opts: &RenderOptions,
 ) -> Result<(String, Rendered)> {
-    let options = integrator_options(&WalkerArgs {
-        model: a.model.clone(),
-        set: Vec::new(),
-        integrator: "dop853".into(),
-        dt: None,
-        tol: None,
-        max_steps: ambler::num::DEFAULT_MAX_STEPS,
-    })?;
+    // the commands' default integrator: DOP853 at 1e-10
+    let options = ambler::num::Options::default();
     let motion = Motion::of_gait(w, options, a.steps, (1.0 / a.fps / 20.0).min(1e-3))?;
     Ok((w.name().to_string(), render(set, &motion, opts)?))
 }

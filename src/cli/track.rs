@@ -4,7 +4,6 @@
 use super::output::{num, write_atomic};
 use super::plot::write_figures;
 use super::track_plot::{angle_figure, compare_figure, rate_figure, tracks_picture};
-use super::{WalkerArgs, integrator_options};
 use ambler::vision::compare::{Comparison, FRACTIONS, compare};
 use ambler::vision::csv::tracking_csv;
 use ambler::vision::markerset::FillMethod;
@@ -126,14 +125,8 @@ fn model_comparison<const N: usize, W: Walker<N>>(
     set: &MarkerSet,
     tr: &Tracking,
 ) -> Result<Comparison> {
-    let options = integrator_options(&WalkerArgs {
-        model: w.name().into(),
-        set: Vec::new(),
-        integrator: "dop853".into(),
-        dt: None,
-        tol: None,
-        max_steps: ambler::num::DEFAULT_MAX_STEPS,
-    })?;
+    // the commands' default integrator: DOP853 at 1e-10
+    let options = ambler::num::Options::default();
     let video = tr.info.count as f64 / tr.fps;
     // one step to learn the period, then the steps the video needs
     let probe = Motion::of_gait(w, options, 1, 1e-3)?;
