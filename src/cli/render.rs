@@ -2,6 +2,7 @@
 //! a walker's gait drawn as frames with coloured markers and a camera's faults, with the truth.
 
 use super::output::{check_targets, write_atomic};
+use ambler::io::shortest;
 use ambler::vision::csv::truth_csv;
 use ambler::vision::encode::{gif_bytes, png_frames};
 use ambler::vision::ffmpeg::write_video;
@@ -79,7 +80,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         bail!("--steps {} is outside its valid range [1, 1000]", a.steps);
     }
     if !(a.fps.is_finite() && a.fps > 0.0 && a.fps <= 1000.0) {
-        bail!("--fps {} is outside its valid range (0, 1000]", a.fps);
+        bail!("--fps {} is outside its valid range (0, 1000]", shortest(a.fps));
     }
     let kind = target(&a.out)?;
     if matches!(kind, Target::Video) && !ambler::vision::ffmpeg::available() {
@@ -113,17 +114,17 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         rendered.frames.len(),
         first.width,
         first.height,
-        a.fps
+        shortest(a.fps)
     );
     let mut f = Vec::new();
     if a.noise > 0.0 {
-        f.push(format!("noise {}", a.noise));
+        f.push(format!("noise {}", shortest(a.noise)));
     }
     if a.blur > 0.0 {
-        f.push(format!("blur {}", a.blur));
+        f.push(format!("blur {}", shortest(a.blur)));
     }
     if a.light > 0.0 {
-        f.push(format!("light {}", a.light));
+        f.push(format!("light {}", shortest(a.light)));
     }
     if let Some(q) = a.jpeg {
         f.push(format!("JPEG quality {q}"));

@@ -149,7 +149,7 @@ fn print_summary(a: &TrackArgs, set: &MarkerSet, tr: &Tracking) {
         tr.info.count,
         tr.info.width,
         tr.info.height,
-        tr.fps
+        ambler::io::shortest(tr.fps)
     );
     outln!(
         "scale {} m/px, gaps filled by {}, at most {} frames",

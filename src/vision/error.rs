@@ -34,7 +34,7 @@ pub enum VisionError {
         "marker '{marker}': its colour box finds nothing in any of the {frames} frames{hint}; check the box against a frame (e.g. a pixel picker) and the zone"
     )]
     NeverFound { marker: String, frames: usize, hint: String },
-    #[error("--fps {value} is outside its valid range (0, 10000]{hint}")]
+    #[error("--fps {} is outside its valid range (0, 10000]{hint}", crate::io::shortest(*value))]
     BadFps { value: f64, hint: String },
     #[error("{what}: {reason}")]
     Invalid { what: String, reason: String },

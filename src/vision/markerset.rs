@@ -412,7 +412,10 @@ fn limits(r: &RawLimits, bad: &dyn Fn(String) -> VisionError) -> Result<Tracking
     if let Some(f) = r.lowpass_hz
         && !(f.is_finite() && f > 0.0)
     {
-        return Err(bad(format!("tracking.lowpass_hz = {f} must be a positive frequency")));
+        return Err(bad(format!(
+            "tracking.lowpass_hz = {} must be a positive frequency",
+            crate::io::shortest(f)
+        )));
     }
     Ok(TrackingLimits {
         max_jump,

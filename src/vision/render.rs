@@ -179,6 +179,7 @@ pub fn truth(set: &MarkerSet, motion: &Motion, times: &[f64], mpp: f64) -> Resul
 /// Draw `motion` with the markers of `set`, `opts.fps` frames per second from its first
 /// sample to its last.
 pub fn render(set: &MarkerSet, motion: &Motion, opts: &RenderOptions) -> Result<Rendered> {
+    use crate::io::shortest;
     let mpp = render_scale(set)?;
     if !(opts.fps.is_finite() && opts.fps > 0.0 && opts.fps <= 1000.0) {
         return Err(VisionError::BadFps { value: opts.fps, hint: String::new() });
@@ -190,7 +191,9 @@ pub fn render(set: &MarkerSet, motion: &Motion, opts: &RenderOptions) -> Result<
             what: "faults".into(),
             reason: format!(
                 "noise = {} (valid [0, 100]), blur = {} (valid [0, 1]), light = {} (valid [0, 0.9])",
-                f.noise, f.blur, f.light
+                shortest(f.noise),
+                shortest(f.blur),
+                shortest(f.light)
             ),
         });
     }

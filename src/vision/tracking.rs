@@ -141,7 +141,11 @@ fn finish(
             if fc >= fps / 2.0 {
                 return Err(VisionError::Invalid {
                     what: "tracking.lowpass_hz".into(),
-                    reason: format!("{fc} Hz is not below half the frame rate ({} Hz)", fps / 2.0),
+                    reason: format!(
+                        "{} Hz is not below half the frame rate ({} Hz)",
+                        crate::io::shortest(fc),
+                        crate::io::shortest(fps / 2.0)
+                    ),
                 });
             }
             let mut smooth = tracks.clone();
