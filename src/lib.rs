@@ -21,6 +21,7 @@ pub mod num;
 pub mod plots;
 pub mod progress;
 pub mod real;
+pub mod vision;
 pub mod viz;
 pub mod walkers;
 

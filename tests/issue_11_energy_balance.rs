@@ -5,6 +5,7 @@
 //! built-in walker, passive or powered, to integration accuracy.
 
 use ambler::control::{TorqueLaw, Torqued, step_energy};
+use ambler::hybrid::HybridModel;
 use ambler::gait::find_gaits;
 use ambler::num::Options;
 use ambler::real::Real;
@@ -17,9 +18,13 @@ fn closure<W: Walker<N>, const N: usize>(w: &W, label: &str) -> usize {
     for g in &search.gaits {
         let fp = &g.fixed_point;
         let e = step_energy(w, &fp.state, &fp.stride);
-        let scale = [e.gravity_work, e.swing_work, e.impulse_work, e.collision_loss, e.switch_loss]
-            .iter()
-            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let flows = [e.gravity_work, e.swing_work, e.impulse_work, e.collision_loss, e.switch_loss];
+        let mut scale = flows.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if w.conservative() {
+            // a runner on springs: nothing flows, and the balance closes against its energy
+            scale = w.energy(0, &fp.state).abs();
+            assert!(flows.iter().all(|v| v.abs() < 1e-6 * scale), "{label} {}: {e:?}", g.name);
+        }
         assert!(scale > 0.0, "{label} {}: no energy flows at all: {e:?}", g.name);
         assert!(e.imbalance.abs() < 1e-7 * scale, "{label} {}: imbalance {e:?}", g.name);
         // at a fixed point the energy change vanishes, so what goes in comes out

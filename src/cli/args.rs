@@ -70,6 +70,12 @@ pub enum Command {
     Metastable(super::metastable::MetastableArgs),
     /// Mean steps to failure against terrain roughness, by the chain, Monte Carlo or both.
     Roughness(super::roughness::RoughnessArgs),
+    /// Film a walker's gait with coloured markers: frames (PNG folder, GIF or video) with a
+    /// camera's faults, and the truth.
+    Render(super::render::RenderArgs),
+    /// Track coloured markers through frames: angles, rates, accelerations, and the model
+    /// set against them.
+    Track(super::track::TrackArgs),
     /// Step-to-step control of a gait by one input or several (any parameters, changed
     /// between steps): discrete LQR, or footfall control onto footholds.
     Control {

@@ -22,6 +22,7 @@ mod models;
 mod passage;
 mod plot;
 mod progress;
+mod render;
 mod report;
 mod roughness;
 mod seven_link;
@@ -30,6 +31,8 @@ mod stability;
 mod start;
 mod sweep;
 mod terrain;
+mod track;
+mod track_plot;
 
 pub use args::{AnimateArgs, Cli, Command, ReportArgs, RunArgs, SimulateArgs, WalkerArgs};
 pub use output::{finish_stdout, require_stdout};
@@ -57,6 +60,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Gait(a) => gait::run(&a),
         Command::Human(a) => human::run(&a),
         Command::SevenLink(a) => seven_link::run(&a),
+        Command::Render(a) => render::run(&a),
+        Command::Track(a) => track::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,
