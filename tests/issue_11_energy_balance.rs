@@ -5,7 +5,6 @@
 //! built-in walker, passive or powered, to integration accuracy.
 
 use ambler::control::{TorqueLaw, Torqued, step_energy};
-use ambler::hybrid::HybridModel;
 use ambler::gait::find_gaits;
 use ambler::num::Options;
 use ambler::real::Real;
