@@ -112,6 +112,25 @@ fn compass_gait_period_doubling_cascade() {
     assert!((pd[0].0 - 4.37).abs() < 0.03, "{pd:?}");
     assert!((pd[1].0 - 4.9).abs() < 0.03, "{pd:?}");
     assert!((pd[2].0 - 5.01).abs() < 0.01, "{pd:?}");
+    // every point of a period-k branch carries its whole cycle: k distinct start states, each
+    // the stride of the one before, the last back to the first (issue 11, item 11)
+    let mut checked = 0;
+    for b in c.branches.iter().filter(|b| b.period_multiple > 1) {
+        for p in b.points.iter().skip(1).step_by(7) {
+            assert_eq!(p.orbit.len(), b.period_multiple);
+            assert_eq!(p.orbit[0], p.state);
+            let wv = w.with_param("slope", p.value).unwrap();
+            let mut map = ambler::gait::StrideMap::new(&wv, Options::default());
+            for j in 0..b.period_multiple {
+                let next = map.stride(&p.orbit[j]).unwrap().next;
+                let want = p.orbit[(j + 1) % b.period_multiple];
+                assert!((0..4).all(|i| (next[i] - want[i]).abs() < 1e-7), "{next:?} vs {want:?}");
+            }
+            assert!((0..4).any(|i| (p.orbit[0][i] - p.orbit[1][i]).abs() > 1e-9), "distinct points");
+            checked += 1;
+        }
+    }
+    assert!(checked > 3, "{checked}");
 }
 
 #[test]
@@ -172,6 +191,7 @@ fn power_law_fit_recovers_a_known_law() {
                 value: v,
                 state: [0.5 * v.powf(0.25), 1.0],
                 period: 1.0,
+                orbit: vec![[0.5 * v.powf(0.25), 1.0]],
                 eigenvalues: vec![],
                 stable: true,
             }

@@ -150,6 +150,7 @@ fn to_json<const N: usize, W: Walker<N>>(
                 "points": b.points.iter().map(|p| json!({
                     "value": p.value,
                     "state": named(names, &p.state),
+                    "orbit": p.orbit.iter().map(|x| named(names, x)).collect::<Vec<_>>(),
                     "period": p.period,
                     "eigenvalues": p.eigenvalues.iter().map(|m| [m.re, m.im]).collect::<Vec<_>>(),
                     "stable": p.stable,

@@ -73,6 +73,9 @@ pub struct BranchPoint<const N: usize> {
     pub state: [f64; N],
     /// Duration of the whole cycle (`k` steps).
     pub period: f64,
+    /// The start-of-step states of all `k` steps of the cycle, `state` first (a period-2
+    /// branch is two points of the diagram at each value).
+    pub orbit: Vec<[f64; N]>,
     /// Multipliers of `DP^k`, by decreasing modulus.
     pub eigenvalues: Vec<Complex<f64>>,
     pub stable: bool,

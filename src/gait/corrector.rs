@@ -15,6 +15,8 @@ pub(crate) struct Eval<const N: usize> {
     pub jac: [[f64; N]; N],
     pub fu: [f64; N],
     pub period: f64,
+    /// The start-of-step states of the cycle's `k` steps, `x` first.
+    pub orbit: Vec<[f64; N]>,
 }
 
 /// Why an evaluation failed.
@@ -72,7 +74,9 @@ impl<W: Walker<N>, const N: usize> Problem<'_, W, N> {
         let mut y = *x;
         let mut jac = identity::<N>();
         let mut period = 0.0;
+        let mut orbit = Vec::with_capacity(k);
         for _ in 0..k {
+            orbit.push(y);
             let s = map.stride_with_jacobian(&y).map_err(EvalError::Stride)?;
             jac = matmul(&s.jacobian.expect("asked for the Jacobian"), &jac);
             period += s.period;
@@ -86,6 +90,7 @@ impl<W: Walker<N>, const N: usize> Problem<'_, W, N> {
             jac,
             fu: std::array::from_fn(|i| (yp[i] - ym[i]) / (2.0 * h)),
             period,
+            orbit,
         })
     }
 
@@ -193,6 +198,7 @@ impl<W: Walker<N>, const N: usize> Problem<'_, W, N> {
             value: self.opts.to_value(y[N]),
             state: std::array::from_fn(|i| y[i]),
             period: e.period,
+            orbit: e.orbit.clone(),
             stable: super::eigen::is_stable(&modes),
             eigenvalues: eigenvalues.clone(),
         };

@@ -48,21 +48,27 @@ pub fn continuation_figure<const N: usize>(
     .size(1000, 600)
     .x_log(log_x);
     for (b, branch) in cont.branches.iter().enumerate() {
-        let pts: Vec<(f64, f64, bool)> =
-            branch.points.iter().map(|p| (p.value, p.state[index], p.stable)).collect();
         let name = branch.gait.clone();
         let mut named_stable = false;
         let mut named_unstable = false;
-        for (stable, run) in stability_runs(&pts) {
-            let first = if stable { &mut named_stable } else { &mut named_unstable };
-            let label = if *first {
-                String::new()
-            } else {
-                format!("{name}, {}", if stable { "stable" } else { "unstable" })
-            };
-            *first = true;
-            let style = if stable { LineStyle::Solid } else { LineStyle::Dashed };
-            fig = fig.with_series(Series::new(label, run).style(style).color(b));
+        // every point of a period-k cycle: k curves of one branch
+        for j in 0..branch.period_multiple {
+            let pts: Vec<(f64, f64, bool)> = branch
+                .points
+                .iter()
+                .filter_map(|p| p.orbit.get(j).map(|x| (p.value, x[index], p.stable)))
+                .collect();
+            for (stable, run) in stability_runs(&pts) {
+                let first = if stable { &mut named_stable } else { &mut named_unstable };
+                let label = if *first {
+                    String::new()
+                } else {
+                    format!("{name}, {}", if stable { "stable" } else { "unstable" })
+                };
+                *first = true;
+                let style = if stable { LineStyle::Solid } else { LineStyle::Dashed };
+                fig = fig.with_series(Series::new(label, run).style(style).color(b));
+            }
         }
     }
     // the marker on the curve, its label at the top of the plot on a line through it, so
