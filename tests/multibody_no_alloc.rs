@@ -15,31 +15,10 @@ use ambler::mech::multibody::{
 };
 use ambler::real::{Dual, Real};
 use random_tree::{Rng, Root, random_q, random_tree, random_v};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+#[path = "support/counting_alloc.rs"]
+mod counting_alloc;
 
-struct Counting;
-
-thread_local! {
-    static ALLOCS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocs() -> usize {
-    ALLOCS.with(|c| c.get())
-}
+use counting_alloc::allocs;
 
 /// Every algorithm once; returns a number so nothing is optimised away.
 fn run_all<T: Real>(model: &Model, d: &mut Data<T>, q: &[T], v: &[T], tau: &[T], cons: &[Constraint]) -> f64 {

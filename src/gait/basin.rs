@@ -8,7 +8,6 @@ use super::stride::StrideMap;
 use crate::hybrid::Outcome;
 use crate::num::Options;
 use crate::walkers::Walker;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// One axis of the grid: state variable `index` at `cells` values from `lo` to `hi`, ends
@@ -174,33 +173,18 @@ pub fn basin<W: Walker<N>, const N: usize>(
     done: &[Option<Cell>],
     on_cell: &(dyn Fn(usize, &Cell) + Sync),
 ) -> Vec<Cell> {
-    let todo: Vec<usize> = (0..spec.len()).filter(|&i| done.get(i).is_none_or(|c| c.is_none())).collect();
-    let work = || -> Vec<(usize, Cell)> {
-        todo.par_iter()
-            .with_min_len(8)
-            .map_init(
-                || StrideMap::new(walker, spec.integrator),
-                |map, &i| {
-                    let cell = classify(map, spec, &spec.start(walker, i));
-                    on_cell(i, &cell);
-                    (i, cell)
-                },
-            )
-            .collect()
-    };
-    let fresh = match threads {
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map(|pool| pool.install(work))
-            .unwrap_or_else(|_| work()),
-        None => work(),
-    };
-    let mut cells: Vec<Option<Cell>> = (0..spec.len()).map(|i| done.get(i).cloned().flatten()).collect();
-    for (i, c) in fresh {
-        cells[i] = Some(c);
-    }
-    cells.into_iter().map(|c| c.expect("every cell classified")).collect()
+    super::resumable::fill_missing(
+        spec.len(),
+        done,
+        threads,
+        8,
+        || StrideMap::new(walker, spec.integrator),
+        |map, i| {
+            let cell = classify(map, spec, &spec.start(walker, i));
+            on_cell(i, &cell);
+            cell
+        },
+    )
 }
 
 /// The stable gaits of a search as period-one attractors.

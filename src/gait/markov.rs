@@ -27,7 +27,6 @@ use super::terrain::{Nodes, Roughness};
 use crate::error::{AmblerError, Result};
 use crate::num::Options;
 use crate::walkers::Walker;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -235,33 +234,18 @@ pub fn transition_rows<W: Walker<N>, const N: usize>(
     spec.validate()?;
     let rs0 = RoughStride::new(walker, spec.integrator)?;
     let nw = NodeWalkers::new(&rs0, spec);
-    let todo: Vec<usize> = (0..spec.len()).filter(|&i| done.get(i).is_none_or(|c| c.is_none())).collect();
-    let work = || -> Vec<(usize, Row)> {
-        todo.par_iter()
-            .with_min_len(4)
-            .map_init(
-                || RoughStride::new(walker, spec.integrator).expect("checked above"),
-                |rs, &i| {
-                    let row = transition_row(rs, spec, &nw, i);
-                    on_row(i, &row);
-                    (i, row)
-                },
-            )
-            .collect()
-    };
-    let fresh = match threads {
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map(|pool| pool.install(work))
-            .unwrap_or_else(|_| work()),
-        None => work(),
-    };
-    let mut rows: Vec<Option<Row>> = (0..spec.len()).map(|i| done.get(i).cloned().flatten()).collect();
-    for (i, r) in fresh {
-        rows[i] = Some(r);
-    }
-    Ok(rows.into_iter().map(|r| r.expect("every row built")).collect())
+    Ok(super::resumable::fill_missing(
+        spec.len(),
+        done,
+        threads,
+        4,
+        || RoughStride::new(walker, spec.integrator).expect("checked above"),
+        |rs, i| {
+            let row = transition_row(rs, spec, &nw, i);
+            on_row(i, &row);
+            row
+        },
+    ))
 }
 
 /// The chain's metastable behaviour.

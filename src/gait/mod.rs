@@ -12,6 +12,7 @@ mod gaits;
 mod markov;
 mod names;
 mod newton;
+mod resumable;
 mod rough_stride;
 mod scaling;
 mod stability_map;
