@@ -83,20 +83,26 @@ pub fn kinematic_events(t: &[f64], heel_rel: &[f64], toe_rel: &[f64], half_windo
 /// away from the ends.
 fn extrema(t: &[f64], x: &[f64], half_window: f64, max: bool) -> Vec<usize> {
     let better = |a: f64, b: f64| if max { a > b } else { a < b };
+    // x[i] beats x[k] (ties go to the later sample).
+    let beats = |i: usize, k: usize| k == i || better(x[i], x[k]) || (x[i] == x[k] && k > i);
     let mut out = Vec::new();
+    let (mut lo, mut hi) = (0, 0);
     for i in 0..t.len() {
-        if t[i] - t[0] < half_window || t[t.len() - 1] - t[i] < half_window {
-            continue;
+        // The window [lo, hi] of samples within half_window of t[i]; both ends only move on.
+        while t[i] - t[lo] > half_window {
+            lo += 1;
         }
-        let mut lo = i;
-        while lo > 0 && t[i] - t[lo - 1] <= half_window {
-            lo -= 1;
-        }
-        let mut hi = i;
+        hi = hi.max(i);
         while hi + 1 < t.len() && t[hi + 1] - t[i] <= half_window {
             hi += 1;
         }
-        if (lo..=hi).all(|k| k == i || better(x[i], x[k]) || (x[i] == x[k] && k > i)) {
+        if t[i] - t[0] < half_window || t[t.len() - 1] - t[i] < half_window {
+            continue;
+        }
+        // Nearest neighbours first: most samples lose to one of them.
+        if (1..=(i - lo).max(hi - i))
+            .all(|d| (d > i - lo || beats(i, i - d)) && (i + d > hi || beats(i, i + d)))
+        {
             out.push(i);
         }
     }

@@ -13,7 +13,7 @@ use crate::biomech::error::{BiomechError, Result, out_of_range};
 use crate::biomech::inverse::{LegResult, LegTracks, inverse_dynamics};
 use crate::biomech::io::Table;
 use crate::biomech::segments::Track;
-use crate::biomech::signal::{PassStart, lowpass};
+use crate::biomech::signal::{PassStart, lowpass_values};
 
 /// The filter: cut-off of the pair of passes and how the forward pass starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,7 +122,7 @@ pub fn leg2d_inverse(
             });
         }
         let per_kg: Vec<f64> = v.iter().map(|x| x / mass_kg).collect();
-        Ok(lowpass(t, &per_kg, filter.cutoff_hz, filter.start).y)
+        Ok(lowpass_values(t, &per_kg, filter.cutoff_hz, filter.start))
     };
     let (fx, fy, mz) = (channel("ForX")?, channel("ForY")?, channel("MomZ")?);
     let load: Vec<[f64; 3]> = (0..t.len()).map(|i| [fx[i], fy[i], mz[i]]).collect();

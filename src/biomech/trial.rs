@@ -30,7 +30,7 @@ use crate::biomech::inverse::{GRAVITY, LegResult, LegTracks, inverse_dynamics};
 use crate::biomech::io::{C3d, force_plates, plate_load};
 use crate::biomech::leg2d::{FilterSettings, check_mass};
 use crate::biomech::segments::Track;
-use crate::biomech::signal::lowpass;
+use crate::biomech::signal::lowpass_values;
 
 /// Left or right.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -359,7 +359,7 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
                 }
             }
             let filtered: Vec<Vec<f64>> =
-                ch.iter().map(|c| lowpass(&analog_time, c, f.cutoff_hz, f.start).y).collect();
+                ch.iter().map(|c| lowpass_values(&analog_time, c, f.cutoff_hz, f.start)).collect();
             for i in 0..n {
                 let s = (i * per_frame).min(n_analog_samples.saturating_sub(1));
                 load[i] = [filtered[0][s], filtered[1][s], filtered[2][s]];

@@ -158,41 +158,39 @@ impl C3d {
             .is_some_and(|f| f.eq_ignore_ascii_case("UNSIGNED"));
         let abs_scale = scale.abs();
 
-        let mut points = Vec::with_capacity(n_frames * n_points);
-        let mut residuals = Vec::with_capacity(n_frames * n_points);
-        let mut analogs = Vec::with_capacity(n_frames * per_frame * n_analog);
-        // One frame's words at a time (the bounds were checked above).
+        // Every output is sized once and written in place, frame by frame (the bounds were
+        // checked above).
+        let mut points = vec![[f64::NAN; 3]; n_frames * n_points];
+        let mut residuals = vec![-1.0; n_frames * n_points];
+        let mut analogs = vec![0.0; n_frames * per_frame * n_analog];
         let mut words = vec![0.0_f64; frame_bytes / width];
         let point_words = 4 * n_points;
+        let k = if float { 1.0 } else { abs_scale };
+        let frame_analogs = per_frame * n_analog;
         for f in 0..n_frames {
             let fb = &data[start + f * frame_bytes..start + (f + 1) * frame_bytes];
-            if float {
-                for (w, c) in words.iter_mut().zip(fb.chunks_exact(4)) {
-                    *w = proc.f32([c[0], c[1], c[2], c[3]]) as f64;
-                }
-            } else {
-                for (k, (w, c)) in words.iter_mut().zip(fb.chunks_exact(2)).enumerate() {
-                    let v = proc.i16([c[0], c[1]]);
-                    *w = if k >= point_words && unsigned_analog { v as u16 as f64 } else { v as f64 };
-                }
-            }
-            for p in words[..point_words].chunks_exact(4) {
+            decode_words(proc, float, unsigned_analog, point_words, fb, &mut words);
+            let frame_points = f * n_points..(f + 1) * n_points;
+            for ((p, xyz), r) in words[..point_words]
+                .chunks_exact(4)
+                .zip(&mut points[frame_points.clone()])
+                .zip(&mut residuals[frame_points])
+            {
                 // The fourth word: camera mask in the high byte, residual / |scale| in the low byte;
-                // negative for a point that was not reconstructed.
+                // negative for a point that was not reconstructed (left NaN, residual -1).
                 let word = p[3] as i32;
-                if word < 0 {
-                    points.push([f64::NAN; 3]);
-                    residuals.push(-1.0);
-                } else {
-                    let k = if float { 1.0 } else { abs_scale };
-                    points.push([p[0] * k, p[1] * k, p[2] * k]);
-                    residuals.push((word & 0xff) as f64 * abs_scale);
+                if word >= 0 {
+                    *xyz = [p[0] * k, p[1] * k, p[2] * k];
+                    *r = (word & 0xff) as f64 * abs_scale;
                 }
             }
             if n_analog > 0 {
-                for sample in words[point_words..].chunks_exact(n_analog) {
-                    for (c, raw) in sample.iter().enumerate() {
-                        analogs.push((raw - a_offset[c]) * a_scale[c] * gen_scale);
+                let out = &mut analogs[f * frame_analogs..(f + 1) * frame_analogs];
+                for (sample, scaled) in
+                    words[point_words..].chunks_exact(n_analog).zip(out.chunks_exact_mut(n_analog))
+                {
+                    for (c, (raw, v)) in sample.iter().zip(scaled).enumerate() {
+                        *v = (raw - a_offset[c]) * a_scale[c] * gen_scale;
                     }
                 }
             }
@@ -301,6 +299,36 @@ impl C3d {
     /// A number of the PROCESSING group (Nexus subject measurements), e.g. "Bodymass".
     pub fn processing(&self, name: &str) -> Option<f64> {
         self.parameters.numbers("PROCESSING", name).and_then(|v| v.first().copied())
+    }
+}
+
+/// One frame's words as numbers: 32-bit floats, or 16-bit integers (the analog part unsigned
+/// when ANALOG:FORMAT says so).
+fn decode_words(
+    proc: Processor,
+    float: bool,
+    unsigned_analog: bool,
+    point_words: usize,
+    fb: &[u8],
+    words: &mut [f64],
+) {
+    match (float, proc) {
+        (true, Processor::Intel) => {
+            for (w, c) in words.iter_mut().zip(fb.chunks_exact(4)) {
+                *w = f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64;
+            }
+        }
+        (true, _) => {
+            for (w, c) in words.iter_mut().zip(fb.chunks_exact(4)) {
+                *w = proc.f32([c[0], c[1], c[2], c[3]]) as f64;
+            }
+        }
+        (false, _) => {
+            for (k, (w, c)) in words.iter_mut().zip(fb.chunks_exact(2)).enumerate() {
+                let v = proc.i16([c[0], c[1]]);
+                *w = if k >= point_words && unsigned_analog { v as u16 as f64 } else { v as f64 };
+            }
+        }
     }
 }
 

@@ -75,6 +75,26 @@ impl StateFilter {
 
 /// Filter `x` sampled at times `t` (increasing) with cut-off `cutoff_hz` (of the pair of passes).
 pub fn lowpass(t: &[f64], x: &[f64], cutoff_hz: f64, start: PassStart) -> Filtered {
+    let n = t.len();
+    let mut out =
+        Filtered { y: Vec::with_capacity(n), dy: Vec::with_capacity(n), ddy: Vec::with_capacity(n) };
+    both_passes(t, x, cutoff_hz, start, |(y, dy, ddy)| {
+        out.y.push(y);
+        out.dy.push(dy);
+        out.ddy.push(ddy);
+    });
+    out
+}
+
+/// The filtered signal alone, without its derivatives (the same numbers as `lowpass(..).y`).
+pub fn lowpass_values(t: &[f64], x: &[f64], cutoff_hz: f64, start: PassStart) -> Vec<f64> {
+    let mut y = Vec::with_capacity(t.len());
+    both_passes(t, x, cutoff_hz, start, |(v, _, _)| y.push(v));
+    y
+}
+
+/// The backward pass, then the forward pass handing each sample's (y, y', y'') to `out`.
+fn both_passes(t: &[f64], x: &[f64], cutoff_hz: f64, start: PassStart, mut out: impl FnMut((f64, f64, f64))) {
     debug_assert_eq!(t.len(), x.len());
     let n = t.len();
     let mut f = StateFilter::new(cutoff_hz);
@@ -85,15 +105,9 @@ pub fn lowpass(t: &[f64], x: &[f64], cutoff_hz: f64, start: PassStart) -> Filter
     if start == PassStart::Reset {
         f = StateFilter::new(cutoff_hz);
     }
-    let mut out =
-        Filtered { y: Vec::with_capacity(n), dy: Vec::with_capacity(n), ddy: Vec::with_capacity(n) };
     for k in 0..n {
-        let (y, dy, ddy) = f.step(t[k], back[k]);
-        out.y.push(y);
-        out.dy.push(dy);
-        out.ddy.push(ddy);
+        out(f.step(t[k], back[k]));
     }
-    out
 }
 
 /// Filter only the finite samples, at their own times, then interpolate y, y' and y''

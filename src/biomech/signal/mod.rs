@@ -7,5 +7,5 @@ pub mod gaps;
 pub mod interp;
 pub mod resample;
 
-pub use butterworth::{Filtered, PassStart, lowpass, lowpass_with_gaps};
+pub use butterworth::{Filtered, PassStart, lowpass, lowpass_values, lowpass_with_gaps};
 pub use gaps::{GapFill, NaturalSpline, fill_gaps, least_squares_line, least_squares_polynomial};
