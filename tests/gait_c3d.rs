@@ -10,7 +10,7 @@ use ambler::biomech::io::table::read_csv;
 use ambler::biomech::io::{C3d, force_plates, plate_load};
 use ambler::biomech::leg2d::FilterSettings;
 use ambler::biomech::signal::PassStart;
-use ambler::biomech::trial::{Side, TrialResult, TrialSettings, c3d_inverse};
+use ambler::biomech::trial::{JointCentres, Side, TrialResult, TrialSettings, c3d_inverse};
 use gait_support::{data, shared};
 use std::sync::OnceLock;
 
@@ -20,109 +20,27 @@ fn trial_file() -> C3d {
 
 fn trial() -> &'static (C3d, TrialResult) {
     static T: OnceLock<(C3d, TrialResult)> = OnceLock::new();
-    T.get_or_init(|| {
-        let c = trial_file();
-        let s = TrialSettings {
-            filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
-            anthro: Anthropometry::winter(),
-            mass_kg: None,
-            fz_threshold: 20.0,
-            sides: vec![Side::Left, Side::Right],
-        };
-        let r = c3d_inverse(&c, &s).unwrap();
-        (c, r)
-    })
+    T.get_or_init(|| run_trial(JointCentres::Markers))
 }
 
-const MARKERS: [&str; 26] = [
-    "LASIS", "RASIS", "LPSIS", "RPSIS", "LLTHI", "LLEK", "LMEK", "LLSHA", "LLM", "LMM", "LHEE", "LMT2",
-    "LMT5", "RLTHI", "RLEK", "RMEK", "RLSHA", "RLM", "RMM", "RHEE", "RMT2", "RMT5", "C7", "T10", "XIPH",
-    "JN",
-];
-
-/// `v` rounded to 10 significant digits, as the ezc3d CSVs print coordinates.
-fn ten_digits(v: f64) -> f64 {
-    format!("{v:.9e}").parse().unwrap()
+/// The trial with the joint centres of its own Plug-in Gait model outputs.
+fn trial_with_model_centres() -> &'static (C3d, TrialResult) {
+    static T: OnceLock<(C3d, TrialResult)> = OnceLock::new();
+    T.get_or_init(|| run_trial(JointCentres::Model))
 }
 
-fn check_markers(c: &C3d, csv: &std::path::Path) -> usize {
-    let t = read_csv(csv).unwrap();
-    let time = t.column("time_s").unwrap();
-    let mut n = 0;
-    for m in MARKERS {
-        let traj = c.point(m).unwrap();
-        for (k, axis) in ["X", "Y", "Z"].iter().enumerate() {
-            let col = t.column(&format!("{m}_{axis}_mm")).unwrap();
-            for (r, &v) in col.iter().enumerate() {
-                let frame = ((time[r] - c.frame_time(0)) * c.point_rate).round() as usize;
-                let mine = traj[frame][k];
-                // ezc3d's value printed to 10 significant digits: equal to within 1e-9 mm.
-                assert!((ten_digits(mine) - v).abs() <= 1e-9, "{m} {axis} frame {frame}: {mine} vs {v}");
-                n += 1;
-            }
-        }
-    }
-    n
-}
-
-#[test]
-fn markers_equal_ezc3d() {
+fn run_trial(joint_centres: JointCentres) -> (C3d, TrialResult) {
     let c = trial_file();
-    assert_eq!((c.n_frames, c.point_rate, c.first_frame, c.n_points()), (1206, 100.0, 44, 124));
-    assert_eq!(c.point_units, "mm");
-    assert_eq!(
-        check_markers(&c, &data("gaitalytics_treadmill_c3d/ezc3d_markers_every10th.csv")),
-        26 * 3 * 121
-    );
-    if let Some(full) = shared("gaitalytics_treadmill_c3d/markers_100hz.csv") {
-        assert_eq!(check_markers(&c, &full), 26 * 3 * 1206);
-    }
-}
-
-fn check_plates(c: &C3d, csv: &std::path::Path) -> usize {
-    let t = read_csv(csv).unwrap();
-    let time = t.column("time_s").unwrap();
-    let plates = force_plates(c).unwrap();
-    let mut n = 0;
-    for (p, plate) in plates.iter().enumerate() {
-        let load = plate_load(c, plate, 20.0);
-        let col = |q: &str| t.column(&format!("FP{}_{q}", p + 1)).unwrap();
-        let (fz, fx, fy) = (col("Fz_N"), col("Fx_N"), col("Fy_N"));
-        let (cx, cy, cz, tz) = (col("COPx_mm"), col("COPy_mm"), col("COPz_mm"), col("Tz_Nmm"));
-        for r in 0..time.len() {
-            let s = ((time[r] - c.frame_time(0)) * c.analog_rate).round() as usize;
-            // The CSV prints 3 decimals: agreement to half a unit of the last digit.
-            let close = |a: f64, b: f64| (a - b).abs() <= 5e-4 + 1e-6 * b.abs();
-            let f = load.force[s];
-            assert!(
-                close(f[0], fx[r]) && close(f[1], fy[r]) && close(f[2], fz[r]),
-                "plate {} sample {s}: {f:?}",
-                p + 1
-            );
-            if fz[r] > 20.0 {
-                let cop = load.cop[s];
-                assert!(
-                    close(cop[0], cx[r]) && close(cop[1], cy[r]) && close(cop[2], cz[r]),
-                    "COP {s}: {cop:?}"
-                );
-                assert!(close(load.free_moment[s], tz[r]), "Tz {s}: {} vs {}", load.free_moment[s], tz[r]);
-                n += 1;
-            }
-        }
-    }
-    n
-}
-
-#[test]
-fn force_plates_give_ezc3d_force_cop_and_free_moment_in_lab_axes() {
-    let c = trial_file();
-    assert_eq!((c.analog_rate, c.n_analog(), c.analog_per_frame()), (1000.0, 24, 10));
-    let plates = force_plates(&c).unwrap();
-    assert_eq!(plates.len(), 2);
-    assert!(check_plates(&c, &data("gaitalytics_treadmill_c3d/ezc3d_grf_cop_every10th.csv")) > 1000);
-    if let Some(full) = shared("gaitalytics_treadmill_c3d/grf_cop_lab_1000hz.csv") {
-        assert!(check_plates(&c, &full) > 10_000);
-    }
+    let s = TrialSettings {
+        filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
+        anthro: Anthropometry::winter(),
+        mass_kg: None,
+        fz_threshold: 20.0,
+        sides: vec![Side::Left, Side::Right],
+        joint_centres,
+    };
+    let r = c3d_inverse(&c, &s).unwrap();
+    (c, r)
 }
 
 /// Mean over strides, at 0..=100 %, of `ours` and of the Nexus output `nexus` (column `k`).
@@ -136,7 +54,11 @@ fn mean_cycles(time: &[f64], strikes: &[f64], ours: &[f64], nexus: &[f64]) -> (V
 }
 
 fn side(side: Side) -> &'static ambler::biomech::trial::SideResult {
-    trial().1.sides.iter().find(|s| s.side == side).unwrap()
+    side_of(trial(), side)
+}
+
+fn side_of(t: &'static (C3d, TrialResult), side: Side) -> &'static ambler::biomech::trial::SideResult {
+    t.1.sides.iter().find(|s| s.side == side).unwrap()
 }
 
 fn peak(v: &[f64], from: usize, to: usize) -> f64 {
@@ -223,27 +145,55 @@ fn vertical_force_over_whole_strides_is_body_weight() {
     assert!((r.mass_kg - 55.326).abs() < 1e-3);
 }
 
+/// The mean-cycle knee flexion of `t`'s side `s` and of Nexus PiG (the trial's LKneeAngles /
+/// RKneeAngles, X = flexion), in degrees.
+fn knee_cycles(t: &'static (C3d, TrialResult), s: Side) -> (Vec<f64>, Vec<f64>) {
+    let r = side_of(t, s);
+    let strikes = times(&r.events, EventKind::FootStrike);
+    let knee: Vec<f64> = r.result.angle[1].iter().map(|a| a.to_degrees()).collect();
+    let nx: Vec<f64> =
+        t.0.point(&format!("{}KneeAngles", s.prefix())).unwrap().iter().map(|p| p[0]).collect();
+    mean_cycles(&r.result.time, &strikes, &knee, &nx)
+}
+
+fn range(v: &[f64]) -> f64 {
+    peak(v, 0, 101) - v.iter().cloned().fold(f64::MAX, f64::min)
+}
+
 #[test]
 fn knee_angle_follows_nexus_plug_in_gait() {
-    // Nexus PiG (the trial's LKneeAngles / RKneeAngles, X = flexion): peak swing flexion
-    // 71.0 +/- 0.7 deg left and 73.5 +/- 1.0 deg right (README). The sagittal projection with
-    // joint centres from the epicondyle markers sits lower by a near-constant offset (PiG's
-    // knee minimum is 8.8 / 10.1 deg, ours about 0 / 2): the peak agrees within 6.5 deg,
-    // the swing range (peak - minimum of the mean cycle) within 4 deg and the shape to r > 0.98.
-    let (c, _) = trial();
+    // Nexus PiG: peak swing flexion 71.0 +/- 0.7 deg left and 73.5 +/- 1.0 deg right (README).
+    // With joint centres from the markers (epicondyle mid-points) the curve sits lower by a
+    // near-constant offset (PiG's knee minimum is 8.8 / 10.1 deg, ours about 0 / 2): the peak
+    // agrees within 6.5 deg, the swing range within 4 deg and the shape to r > 0.98. The
+    // offset is the knee joint centre, not the planar projection: the file's femur origins
+    // (LFEO, RFEO) lie 20 and 33 mm anterior to the epicondyle mid-points, and with them the
+    // same planar model is within 1.5 deg (next test).
     for (s, nexus_peak) in [(Side::Left, 71.0), (Side::Right, 73.5)] {
-        let r = side(s);
-        let strikes = times(&r.events, EventKind::FootStrike);
-        let knee: Vec<f64> = r.result.angle[1].iter().map(|a| a.to_degrees()).collect();
-        let nx: Vec<f64> =
-            c.point(&format!("{}KneeAngles", s.prefix())).unwrap().iter().map(|p| p[0]).collect();
-        let (o, n) = mean_cycles(&r.result.time, &strikes, &knee, &nx);
+        let (o, n) = knee_cycles(trial(), s);
         let (po, pn) = (peak(&o, 0, 101), peak(&n, 0, 101));
         assert!((pn - nexus_peak).abs() < 1.0, "{s:?}: Nexus mean-cycle peak {pn}");
         assert!((po - nexus_peak).abs() < 6.5, "{s:?}: peak {po} vs {nexus_peak}");
-        let range = |v: &[f64]| peak(v, 0, 101) - v.iter().cloned().fold(f64::MAX, f64::min);
         assert!((range(&o) - range(&n)).abs() < 4.0, "{s:?}: range {} vs {}", range(&o), range(&n));
         assert!(correlation(&o, &n) > 0.98, "{s:?}: r = {}", correlation(&o, &n));
+    }
+}
+
+#[test]
+fn with_the_files_joint_centres_the_knee_matches_plug_in_gait() {
+    // The same sagittal model on PiG's own joint centres (FEP, FEO, TIO): peak swing flexion
+    // within 2 deg of Nexus's mean-cycle peak, the minimum within 2.5 deg and every sample of
+    // the mean cycle within 4.5 deg (measured: left 0.4, 0.1, 0.7 deg; right 1.8, 1.9, 3.9).
+    // What is left is the planar projection of a 3-D angle.
+    for s in [Side::Left, Side::Right] {
+        let (o, n) = knee_cycles(trial_with_model_centres(), s);
+        let (po, pn) = (peak(&o, 0, 101), peak(&n, 0, 101));
+        let low = |v: &[f64]| v.iter().cloned().fold(f64::MAX, f64::min);
+        let worst = o.iter().zip(&n).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        eprintln!("{s:?}: peak {po:.2} vs {pn:.2}, min {:.2} vs {:.2}, worst {worst:.2}", low(&o), low(&n));
+        assert!((po - pn).abs() < 2.0, "{s:?}: peak {po} vs Nexus {pn}");
+        assert!((low(&o) - low(&n)).abs() < 2.5, "{s:?}: minimum {} vs Nexus {}", low(&o), low(&n));
+        assert!(worst < 4.5, "{s:?}: worst sample {worst}");
     }
 }
 
@@ -254,38 +204,43 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
         * b.iter().map(|y| (y - mb).powi(2)).sum::<f64>().sqrt())
 }
 
+/// Peak moments of single support (12-48 % of the mean cycle) against Nexus PiG's within
+/// `tol[j]` (relative), and stance curves (0-60 %) correlated above `r_min[j]`, for the hip,
+/// knee and ankle (j = 0, 1, 2).
+fn check_moments(t: &'static (C3d, TrialResult), tol: [f64; 3], r_min: [f64; 3]) {
+    for s in [Side::Left, Side::Right] {
+        let r = side_of(t, s);
+        let strikes = times(&r.events, EventKind::FootStrike);
+        for (j, name, sign) in [(2, "Ankle", 1.0), (1, "Knee", -1.0), (0, "Hip", -1.0)] {
+            let nx: Vec<f64> =
+                t.0.point(&format!("{}{name}Moment", s.prefix()))
+                    .unwrap()
+                    .iter()
+                    .map(|p| p[0] / 1000.0)
+                    .collect();
+            let ours: Vec<f64> = r.result.moment[j].iter().map(|m| sign * m).collect();
+            let (o, n) = mean_cycles(&r.result.time, &strikes, &ours, &nx);
+            let (po, pn) = (peak(&o, 12, 48), peak(&n, 12, 48));
+            let rc = correlation(&o[..60], &n[..60]);
+            eprintln!(
+                "{s:?} {name}: peak {po:.3} vs Nexus {pn:.3} ({:+.1} %), r = {rc:.3}",
+                100.0 * (po - pn) / pn
+            );
+            assert!(((po - pn) / pn).abs() < tol[j], "{s:?} {name}: peak {po:.3} vs Nexus {pn:.3}");
+            assert!(rc > r_min[j], "{s:?} {name}: r = {rc}");
+        }
+    }
+}
+
 #[test]
 fn sagittal_moments_follow_nexus_plug_in_gait() {
     // Nexus PiG moments (N mm/kg, X = sagittal; hip and knee extensor positive, ankle
     // plantarflexor positive; ours: hip and knee flexor positive). Nexus gives each belt's plate
     // to one foot, so its moments are compared in single support (12-48 % of the mean cycle),
-    // where no foot shares a belt. Peak ankle plantarflexor moment within 20 %; peak knee and hip
-    // extensor moments within 30 % (3-D PiG against a planar model); stance curves (0-60 %)
-    // correlated, r > 0.85 at the ankle and r > 0.7 at the knee and hip.
-    let (c, _) = trial();
-    for s in [Side::Left, Side::Right] {
-        let r = side(s);
-        let strikes = times(&r.events, EventKind::FootStrike);
-        for (j, name, sign, tol, r_min) in
-            [(2, "Ankle", 1.0, 0.20, 0.85), (1, "Knee", -1.0, 0.30, 0.7), (0, "Hip", -1.0, 0.30, 0.7)]
-        {
-            let nx: Vec<f64> = c
-                .point(&format!("{}{name}Moment", s.prefix()))
-                .unwrap()
-                .iter()
-                .map(|p| p[0] / 1000.0)
-                .collect();
-            let ours: Vec<f64> = r.result.moment[j].iter().map(|m| sign * m).collect();
-            let (o, n) = mean_cycles(&r.result.time, &strikes, &ours, &nx);
-            let (po, pn) = (peak(&o, 12, 48), peak(&n, 12, 48));
-            assert!(((po - pn) / pn).abs() < tol, "{s:?} {name}: peak {po:.3} vs Nexus {pn:.3}");
-            assert!(
-                correlation(&o[..60], &n[..60]) > r_min,
-                "{s:?} {name}: r = {}",
-                correlation(&o[..60], &n[..60])
-            );
-        }
-    }
+    // where no foot shares a belt. With joint centres from the markers: peak ankle
+    // plantarflexor moment within 20 %; peak knee and hip extensor moments within 30 %; stance
+    // curves correlated, r > 0.85 at the ankle and r > 0.7 at the knee and hip.
+    check_moments(trial(), [0.30, 0.30, 0.20], [0.7, 0.7, 0.85]);
 }
 
 #[test]

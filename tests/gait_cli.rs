@@ -124,6 +124,11 @@ fn bad_input_names_the_file_and_writes_nothing() {
         (vec![TRIAL.into(), "--segments".into(), "dempster".into()], "winter, leg2d"),
         (vec![TRIAL.into(), "--filter".into(), "bessel".into()], "butterworth or leg2d"),
         (vec!["data/missing.c3d".into()], "data/missing.c3d"),
+        (vec![TRIAL.into(), "--joint-centres".into(), "davis".into()], "not one of: markers, model"),
+        (
+            vec![RAW.into(), "--mass".into(), "67".into(), "--joint-centres".into(), "model".into()],
+            "needs a C3D file with model outputs",
+        ),
     ];
     for (extra, message) in cases {
         let mut args = vec!["gait".to_string(), "inverse".into()];

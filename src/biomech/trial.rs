@@ -7,8 +7,10 @@
 //! moment taken about the lab origin in that plane (`x F_y - y F_x` at the centre of pressure;
 //! the free moment is about the vertical and has no part in it).
 //!
-//! Joint centres: hip by Harrington et al. 2007 (J Biomech 40:595-602) from the pelvis
-//! markers, knee and ankle at the mid-points of the epicondyle and malleolus markers. Segments:
+//! Joint centres (by default, [`JointCentres::Markers`]): hip by Harrington et al. 2007 (J
+//! Biomech 40:595-602) from the pelvis markers, knee and ankle at the mid-points of the
+//! epicondyle and malleolus markers; or the trial's own model outputs
+//! ([`JointCentres::Model`]). Segments:
 //! pelvis (the hip angle's reference, its axis perpendicular to the ASIS-PSIS line), thigh
 //! hip -> knee, shank knee -> ankle, foot heel -> MT2 for its angle and ankle -> MT2 as the body
 //! (Winter's definition).
@@ -71,6 +73,28 @@ pub struct TrialSettings {
     /// Vertical force above which a plate is loaded [N].
     pub fz_threshold: f64,
     pub sides: Vec<Side>,
+    pub joint_centres: JointCentres,
+}
+
+/// Where the hip, knee and ankle joint centres come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum JointCentres {
+    /// From the markers: hip by Harrington et al. 2007, knee and ankle at the mid-points of
+    /// the epicondyle and malleolus markers.
+    #[default]
+    Markers,
+    /// The trial's own model outputs, as Vicon Plug-in Gait writes its bones: the femur's
+    /// proximal point `{L,R}FEP` (hip), the femur's origin `{L,R}FEO` (knee) and the tibia's
+    /// origin `{L,R}TIO` (ankle). Used to compare with the lab's own angles and moments.
+    Model,
+}
+
+impl JointCentres {
+    /// The three point labels of one side in a file's model outputs.
+    pub fn model_labels(side: Side) -> [String; 3] {
+        let p = side.prefix();
+        [format!("{p}FEP"), format!("{p}FEO"), format!("{p}TIO")]
+    }
 }
 
 /// One leg of a trial.
@@ -320,20 +344,29 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
     for &side in &settings.sides {
         let p = side.prefix();
         let si = if side == Side::Left { 0 } else { 1 };
-        let kjc: Vec<[f64; 3]> = marker(&format!("{p}LEK"))?
-            .iter()
-            .zip(&marker(&format!("{p}MEK"))?)
-            .map(|(a, b)| mid(*a, *b))
-            .collect();
+        let (hip, kjc, ajc) = match settings.joint_centres {
+            JointCentres::Markers => {
+                let kjc: Vec<[f64; 3]> = marker(&format!("{p}LEK"))?
+                    .iter()
+                    .zip(&marker(&format!("{p}MEK"))?)
+                    .map(|(a, b)| mid(*a, *b))
+                    .collect();
+                let ajc: Vec<[f64; 3]> = marker(&format!("{p}LM"))?
+                    .iter()
+                    .zip(&marker(&format!("{p}MM"))?)
+                    .map(|(a, b)| mid(*a, *b))
+                    .collect();
+                (hjc[si].clone(), kjc, ajc)
+            }
+            JointCentres::Model => {
+                let [h, k, a] = JointCentres::model_labels(side);
+                (marker(&h)?, marker(&k)?, marker(&a)?)
+            }
+        };
         let heel = marker(&format!("{p}HEE"))?;
         let toe = marker(&format!("{p}MT2"))?;
-        let hip_t = track(&hjc[si], &format!("{} hip joint centre", side.name()))?;
+        let hip_t = track(&hip, &format!("{} hip joint centre", side.name()))?;
         let knee_t = track(&kjc, &format!("{} knee joint centre", side.name()))?;
-        let ajc: Vec<[f64; 3]> = marker(&format!("{p}LM"))?
-            .iter()
-            .zip(&marker(&format!("{p}MM"))?)
-            .map(|(a, b)| mid(*a, *b))
-            .collect();
         let ankle_t = track(&ajc, &format!("{} ankle joint centre", side.name()))?;
         let heel_t = track(&heel, &format!("{p}HEE"))?;
         let toe_t = track(&toe, &format!("{p}MT2"))?;

@@ -9,7 +9,7 @@ use ambler::biomech::io::gatk::read_gatk;
 use ambler::biomech::io::{C3d, Table};
 use ambler::biomech::leg2d::{FilterSettings, leg2d_inverse, plate_of, side_of};
 use ambler::biomech::signal::PassStart;
-use ambler::biomech::trial::{Side, TrialSettings, c3d_inverse};
+use ambler::biomech::trial::{JointCentres, Side, TrialSettings, c3d_inverse};
 use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
@@ -58,6 +58,26 @@ pub struct TrialArgs {
     /// left, right or both.
     #[arg(long, default_value = "both")]
     pub side: String,
+    /// Joint centres of a C3D trial: markers (Harrington hip, epicondyle and malleolus
+    /// mid-points) or model (the file's Plug-in Gait bones FEP, FEO, TIO).
+    #[arg(long, default_value = "markers")]
+    pub joint_centres: String,
+}
+
+impl TrialArgs {
+    /// The trial `file` with every option at its default.
+    pub fn defaults(file: PathBuf) -> TrialArgs {
+        TrialArgs {
+            file,
+            mass: None,
+            cutoff: None,
+            filter: None,
+            segments: None,
+            preset: None,
+            side: "both".into(),
+            joint_centres: "markers".into(),
+        }
+    }
 }
 
 #[derive(Args, Debug, Clone)]
@@ -200,8 +220,19 @@ pub fn analyse(t: &TrialArgs) -> Result<Analysis> {
     let file = t.file.display().to_string();
     if is_c3d(&t.file) {
         let c3d = C3d::read(&t.file)?;
-        let settings =
-            TrialSettings { filter, anthro: anthro.clone(), mass_kg: t.mass, fz_threshold: 20.0, sides };
+        let joint_centres = match t.joint_centres.as_str() {
+            "markers" => JointCentres::Markers,
+            "model" => JointCentres::Model,
+            other => bail!("--joint-centres '{other}' is not one of: markers, model"),
+        };
+        let settings = TrialSettings {
+            filter,
+            anthro: anthro.clone(),
+            mass_kg: t.mass,
+            fz_threshold: 20.0,
+            sides,
+            joint_centres,
+        };
         let trial = c3d_inverse(&c3d, &settings)?;
         let mut out_sides = Vec::new();
         for s in trial.sides {
@@ -248,8 +279,15 @@ pub fn analyse(t: &TrialArgs) -> Result<Analysis> {
             mass_kg: trial.mass_kg,
             mass_source: if t.mass.is_some() { "--mass".into() } else { "PROCESSING:Bodymass".into() },
             model: format!(
-                "sagittal, projected onto the plane of progression (forward = ({:.3}, {:.3}, {:.3}) in lab axes)",
-                f[0], f[1], f[2]
+                "sagittal, projected onto the plane of progression (forward = ({:.3}, {:.3}, {:.3}) in lab axes){}",
+                f[0],
+                f[1],
+                f[2],
+                if settings.joint_centres == JointCentres::Model {
+                    "; joint centres from the file's model outputs"
+                } else {
+                    ""
+                }
             ),
             filter,
             anthro,
@@ -257,6 +295,12 @@ pub fn analyse(t: &TrialArgs) -> Result<Analysis> {
             whole_stride_vertical_bw: whole,
         })
     } else {
+        if t.joint_centres != "markers" {
+            bail!(
+                "--joint-centres {} needs a C3D file with model outputs; {file} is GaitAnalysisToolKit text, whose joints are its markers",
+                t.joint_centres
+            );
+        }
         let table = read_gatk(&t.file)?;
         let Some(mass) = t.mass else {
             bail!("{file}: a GaitAnalysisToolKit file does not hold the body mass; give it with --mass KG");

@@ -283,15 +283,7 @@ pub fn events(e: &EventsArgs) -> Result<()> {
     let mut theirs: Vec<(f64, String, String)> = Vec::new();
     if is_c3d(&e.file) {
         let c3d = C3d::read(&e.file)?;
-        let args = super::gait::TrialArgs {
-            file: e.file.clone(),
-            mass: None,
-            cutoff: None,
-            filter: None,
-            segments: None,
-            preset: None,
-            side: "both".into(),
-        };
+        let args = super::gait::TrialArgs::defaults(e.file.clone());
         let mut a = super::gait::analyse(&args)?;
         for s in a.sides.drain(..) {
             let mut ev: Vec<GaitEvent> =

@@ -16,15 +16,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
     if !a.set.is_empty() {
         bail!("--set sets walker parameters; a gait report takes none");
     }
-    let t = TrialArgs {
-        file: a.model.clone().into(),
-        mass: None,
-        cutoff: None,
-        filter: None,
-        segments: None,
-        preset: None,
-        side: "both".into(),
-    };
+    let t = TrialArgs::defaults(a.model.clone().into());
     let analysis = analyse(&t)?;
     let figs = panels(&analysis);
     let mut report = Report::new(format!("Ambler gait report: {}", analysis.file));
