@@ -43,6 +43,97 @@ fn run_trial(joint_centres: JointCentres) -> (C3d, TrialResult) {
     (c, r)
 }
 
+const MARKERS: [&str; 26] = [
+    "LASIS", "RASIS", "LPSIS", "RPSIS", "LLTHI", "LLEK", "LMEK", "LLSHA", "LLM", "LMM", "LHEE", "LMT2",
+    "LMT5", "RLTHI", "RLEK", "RMEK", "RLSHA", "RLM", "RMM", "RHEE", "RMT2", "RMT5", "C7", "T10", "XIPH",
+    "JN",
+];
+
+/// `v` rounded to 10 significant digits, as the ezc3d CSVs print coordinates.
+fn ten_digits(v: f64) -> f64 {
+    format!("{v:.9e}").parse().unwrap()
+}
+
+fn check_markers(c: &C3d, csv: &std::path::Path) -> usize {
+    let t = read_csv(csv).unwrap();
+    let time = t.column("time_s").unwrap();
+    let mut n = 0;
+    for m in MARKERS {
+        let traj = c.point(m).unwrap();
+        for (k, axis) in ["X", "Y", "Z"].iter().enumerate() {
+            let col = t.column(&format!("{m}_{axis}_mm")).unwrap();
+            for (r, &v) in col.iter().enumerate() {
+                let frame = ((time[r] - c.frame_time(0)) * c.point_rate).round() as usize;
+                let mine = traj[frame][k];
+                // ezc3d's value printed to 10 significant digits: equal to within 1e-9 mm.
+                assert!((ten_digits(mine) - v).abs() <= 1e-9, "{m} {axis} frame {frame}: {mine} vs {v}");
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn markers_equal_ezc3d() {
+    let c = trial_file();
+    assert_eq!((c.n_frames, c.point_rate, c.first_frame, c.n_points()), (1206, 100.0, 44, 124));
+    assert_eq!(c.point_units, "mm");
+    assert_eq!(
+        check_markers(&c, &data("gaitalytics_treadmill_c3d/ezc3d_markers_every10th.csv")),
+        26 * 3 * 121
+    );
+    if let Some(full) = shared("gaitalytics_treadmill_c3d/markers_100hz.csv") {
+        assert_eq!(check_markers(&c, &full), 26 * 3 * 1206);
+    }
+}
+
+fn check_plates(c: &C3d, csv: &std::path::Path) -> usize {
+    let t = read_csv(csv).unwrap();
+    let time = t.column("time_s").unwrap();
+    let plates = force_plates(c).unwrap();
+    let mut n = 0;
+    for (p, plate) in plates.iter().enumerate() {
+        let load = plate_load(c, plate, 20.0);
+        let col = |q: &str| t.column(&format!("FP{}_{q}", p + 1)).unwrap();
+        let (fz, fx, fy) = (col("Fz_N"), col("Fx_N"), col("Fy_N"));
+        let (cx, cy, cz, tz) = (col("COPx_mm"), col("COPy_mm"), col("COPz_mm"), col("Tz_Nmm"));
+        for r in 0..time.len() {
+            let s = ((time[r] - c.frame_time(0)) * c.analog_rate).round() as usize;
+            // The CSV prints 3 decimals: agreement to half a unit of the last digit.
+            let close = |a: f64, b: f64| (a - b).abs() <= 5e-4 + 1e-6 * b.abs();
+            let f = load.force[s];
+            assert!(
+                close(f[0], fx[r]) && close(f[1], fy[r]) && close(f[2], fz[r]),
+                "plate {} sample {s}: {f:?}",
+                p + 1
+            );
+            if fz[r] > 20.0 {
+                let cop = load.cop[s];
+                assert!(
+                    close(cop[0], cx[r]) && close(cop[1], cy[r]) && close(cop[2], cz[r]),
+                    "COP {s}: {cop:?}"
+                );
+                assert!(close(load.free_moment[s], tz[r]), "Tz {s}: {} vs {}", load.free_moment[s], tz[r]);
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn force_plates_give_ezc3d_force_cop_and_free_moment_in_lab_axes() {
+    let c = trial_file();
+    assert_eq!((c.analog_rate, c.n_analog(), c.analog_per_frame()), (1000.0, 24, 10));
+    let plates = force_plates(&c).unwrap();
+    assert_eq!(plates.len(), 2);
+    assert!(check_plates(&c, &data("gaitalytics_treadmill_c3d/ezc3d_grf_cop_every10th.csv")) > 1000);
+    if let Some(full) = shared("gaitalytics_treadmill_c3d/grf_cop_lab_1000hz.csv") {
+        assert!(check_plates(&c, &full) > 10_000);
+    }
+}
+
 /// Mean over strides, at 0..=100 %, of `ours` and of the Nexus output `nexus` (column `k`).
 fn mean_cycles(time: &[f64], strikes: &[f64], ours: &[f64], nexus: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let st = strides(time, strikes);
