@@ -46,6 +46,8 @@ pub enum AmblerError {
     BadFoothold { line: usize, text: String, reason: String },
     #[error("terrain: {message}")]
     BadTerrain { message: String },
+    #[error("design search: {message}")]
+    BadDesign { message: String },
     #[error("contour grid, {axis}: {message}")]
     BadGrid { axis: String, message: String },
     #[error("cannot read the walker file '{path}': {reason}")]

@@ -4,13 +4,14 @@
 //! [`real`] (the scalar the physics is written in), [`mech`] (planar multibody mechanics),
 //! [`hybrid`] (modes, guards, resets, simulation), [`walkers`] (the catalogue), [`gait`]
 //! (stride function, fixed points, stability), [`control`] (powered gaits, energetics,
-//! step-to-step control), [`biomech`] (the gait lab: human walking data, inverse dynamics),
+//! step-to-step control), [`design`] (searching walker parameters for robust gaits), [`biomech`] (the gait lab: human walking data, inverse dynamics),
 //! [`human`] (whole-body models of human walking on the multibody core),
 //! with [`io`] (files written whole or not at all) beside them; the `ambler` command is a thin
 //! layer over these.
 
 pub mod biomech;
 pub mod control;
+pub mod design;
 pub mod error;
 pub mod gait;
 pub mod human;

@@ -70,6 +70,10 @@ pub enum Command {
     Metastable(super::metastable::MetastableArgs),
     /// Mean steps to failure against terrain roughness, by the chain, Monte Carlo or both.
     Roughness(super::roughness::RoughnessArgs),
+    /// Search a walker's parameters for the gait best by a measure (largest multiplier, knee
+    /// locking margin, clearance, speed, cost of transport, MFPT), subject to its validity
+    /// checks; a Pareto front for two measures.
+    Design(super::design::DesignArgs),
     /// Film a walker's gait with coloured markers: frames (PNG folder, GIF or video) with a
     /// camera's faults, and the truth.
     Render(super::render::RenderArgs),

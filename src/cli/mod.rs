@@ -12,6 +12,7 @@ mod checkpoint;
 mod contour;
 mod control;
 mod cycle;
+mod design;
 mod gait;
 mod gait_output;
 mod gait_report;
@@ -57,6 +58,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Passage(a) => passage::run(&a),
         Command::Metastable(a) => metastable::run(&a),
         Command::Roughness(a) => roughness::run(&a),
+        Command::Design(a) => design::run(&a),
         Command::Gait(a) => gait::run(&a),
         Command::Human(a) => human::run(&a),
         Command::SevenLink(a) => seven_link::run(&a),

@@ -5,6 +5,7 @@
 mod analysis;
 mod animation;
 mod contour;
+mod design;
 mod eigen;
 mod gait_report;
 mod stability;
@@ -15,6 +16,7 @@ mod trajectory;
 pub use analysis::{basin_map, continuation_figure, diagram_figure, multiplier_figure};
 pub use animation::walker_animation;
 pub use contour::{CONTOUR_BANDS, contour_map};
+pub use design::{pareto_figure, search_figure};
 pub use eigen::eigenvalue_figure;
 pub use gait_report::{SideBand, cycle_panel, side_colour};
 pub use stability::{STABLE_BANDS, stability_figure};
