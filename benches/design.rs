@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
                 constraints.clone(),
                 options,
                 start.clone(),
-                120,
+                150,
                 &Quiet,
             )
             .unwrap();
