@@ -1,0 +1,257 @@
+//! The native part of the `ambler` Python package: a walker and the library's analyses,
+//! returning plain Python data (dicts, lists, numpy arrays) that `ambler/__init__.py` wraps
+//! in result classes. Every analysis calls the same library function as the `ambler`
+//! command with the same inputs, so the numbers are the command line's, bit for bit.
+
+mod analyses;
+mod convert;
+mod errors;
+
+use ambler::num::{Method, Options};
+use ambler::walkers::{AnyWalker, Walker as _};
+use ambler::with_walker;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// A walker: a built-in model or a walker file, with parameters set, and the integrator
+/// its analyses use.
+#[pyclass(module = "ambler._ambler", frozen)]
+#[derive(Clone)]
+pub struct Walker {
+    /// Model name or walker-file path, as given to `ambler MODEL`.
+    model: String,
+    /// `NAME=VALUE` assignments, as given to `--set`.
+    assignments: Vec<String>,
+    integrator: String,
+    tol: Option<f64>,
+    pub(crate) walker: AnyWalker,
+    pub(crate) options: Options,
+}
+
+/// Tolerances of the adaptive methods accepted (the command line's `--tol` range).
+const TOL_RANGE: (f64, f64) = (1e-14, 1e-2);
+
+impl Walker {
+    fn build(model: &str, assignments: Vec<String>, integrator: &str, tol: Option<f64>) -> PyResult<Self> {
+        let walker = ambler::walkers::build(model, &assignments).map_err(errors::from_ambler)?;
+        let Some(method) = Method::parse(integrator) else {
+            return Err(errors::parameter(format!(
+                "unknown integrator '{integrator}'; choose one of: euler, rk4, dopri5, dop853"
+            )));
+        };
+        let mut options = Options { method, ..Options::default() };
+        if let Some(t) = tol {
+            if !(t.is_finite() && (TOL_RANGE.0..=TOL_RANGE.1).contains(&t)) {
+                return Err(errors::parameter(format!(
+                    "tol {} is outside its valid range [1e-14, 1e-2]",
+                    ambler::io::shortest(t)
+                )));
+            }
+            if !method.is_adaptive() {
+                return Err(errors::parameter(format!(
+                    "tol sets the tolerance of dopri5 and dop853; {} uses a fixed step",
+                    method.name()
+                )));
+            }
+            options.rtol = t;
+            options.atol = t;
+        }
+        Ok(Walker { model: model.into(), assignments, integrator: integrator.into(), tol, walker, options })
+    }
+}
+
+#[pymethods]
+impl Walker {
+    /// Build `model` with the assignments `NAME=VALUE` applied to its defaults.
+    #[new]
+    #[pyo3(signature = (model, assignments = Vec::new(), integrator = "dop853".to_string(), tol = None))]
+    fn new(model: &str, assignments: Vec<String>, integrator: String, tol: Option<f64>) -> PyResult<Self> {
+        Walker::build(model, assignments, &integrator, tol)
+    }
+
+    /// The same walker with one more assignment `NAME=VALUE`.
+    fn with_assignment(&self, assignment: String) -> PyResult<Self> {
+        let mut a = self.assignments.clone();
+        a.push(assignment);
+        Walker::build(&self.model, a, &self.integrator, self.tol)
+    }
+
+    #[getter]
+    fn model(&self) -> String {
+        self.model.clone()
+    }
+    #[getter]
+    fn assignments(&self) -> Vec<String> {
+        self.assignments.clone()
+    }
+    #[getter]
+    fn integrator(&self) -> String {
+        self.integrator.clone()
+    }
+    #[getter]
+    fn tol(&self) -> Option<f64> {
+        self.tol
+    }
+    /// The registry name of the walker (`compass`, `mcgeer-kneed`, ...).
+    #[getter]
+    fn name(&self) -> &'static str {
+        with_walker!(&self.walker, w => w.name())
+    }
+
+    /// The parameters: a list of dicts with name, value, unit, min, max, range, kind,
+    /// description.
+    fn params<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        with_walker!(&self.walker, w => {
+            let p = w.params();
+            p.specs
+                .iter()
+                .zip(&p.values)
+                .map(|(s, v)| {
+                    let d = PyDict::new(py);
+                    d.set_item("name", s.name)?;
+                    d.set_item("value", *v)?;
+                    d.set_item("unit", s.unit)?;
+                    d.set_item("min", s.min)?;
+                    d.set_item("max", s.max)?;
+                    d.set_item("range", s.range_text())?;
+                    d.set_item("kind", format!("{:?}", s.kind).to_lowercase())?;
+                    d.set_item("description", s.description)?;
+                    Ok(d)
+                })
+                .collect()
+        })
+    }
+
+    /// Notes on the parameters derived from the ones set (the compass gait's `l = a + b`).
+    fn derived(&self) -> Vec<String> {
+        with_walker!(&self.walker, w => w.params().derived.clone())
+    }
+
+    /// `(names, units)` of the start-of-step state.
+    fn state(&self) -> (Vec<&'static str>, Vec<&'static str>) {
+        with_walker!(&self.walker, w => (w.state_names().to_vec(), w.state_units().to_vec()))
+    }
+
+    /// The walker's units: length, time, mass, energy.
+    fn units(&self) -> (&'static str, &'static str, &'static str, &'static str) {
+        let u = with_walker!(&self.walker, w => w.units());
+        (u.length, u.time, u.mass, u.energy)
+    }
+
+    /// The ground slope [rad].
+    fn slope(&self) -> f64 {
+        with_walker!(&self.walker, w => w.slope())
+    }
+
+    fn cycle<'py>(&self, py: Python<'py>, figures: bool) -> PyResult<Bound<'py, PyDict>> {
+        analyses::cycle(py, self, figures)
+    }
+
+    #[pyo3(signature = (steps, start, perturb, sample_dt, figures))]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        steps: usize,
+        start: &str,
+        perturb: Option<&str>,
+        sample_dt: f64,
+        figures: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        analyses::simulate(py, self, steps, start, perturb, sample_dt, figures)
+    }
+
+    #[pyo3(signature = (param, from_, to, log, max_period, figures))]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep<'py>(
+        &self,
+        py: Python<'py>,
+        param: &str,
+        from_: &str,
+        to: &str,
+        log: bool,
+        max_period: usize,
+        figures: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        analyses::sweep(py, self, param, (from_, to), log, max_period, figures)
+    }
+
+    #[pyo3(signature = (param, from_, to, log, points, transient, keep, figures))]
+    #[allow(clippy::too_many_arguments)]
+    fn bifurcation<'py>(
+        &self,
+        py: Python<'py>,
+        param: &str,
+        from_: &str,
+        to: &str,
+        log: bool,
+        points: usize,
+        transient: usize,
+        keep: usize,
+        figures: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        analyses::bifurcation(py, self, param, (from_, to), log, (points, transient, keep), figures)
+    }
+
+    /// The cells `start..stop` of a basin (row-major, x fastest) as JSON text, classified on
+    /// this thread: one tile of a basin split over many machines.
+    #[pyo3(signature = (x, y, grid, steps, at, start, stop))]
+    #[allow(clippy::too_many_arguments)]
+    fn basin_cells(
+        &self,
+        py: Python<'_>,
+        x: &str,
+        y: &str,
+        grid: (usize, usize),
+        steps: usize,
+        at: Option<&str>,
+        start: usize,
+        stop: usize,
+    ) -> PyResult<String> {
+        analyses::basin_cells(py, self, &analyses::BasinArgs { x, y, grid, steps, at }, start, stop)
+    }
+
+    /// The basin, computed on `threads` threads, or assembled from `cells` (the JSON texts of
+    /// consecutive tiles, in order) when given.
+    #[pyo3(signature = (x, y, grid, steps, at, threads, cells, figures))]
+    #[allow(clippy::too_many_arguments)]
+    fn basin<'py>(
+        &self,
+        py: Python<'py>,
+        x: &str,
+        y: &str,
+        grid: (usize, usize),
+        steps: usize,
+        at: Option<&str>,
+        threads: Option<usize>,
+        cells: Option<Vec<String>>,
+        figures: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        analyses::basin(py, self, &analyses::BasinArgs { x, y, grid, steps, at }, threads, cells, figures)
+    }
+
+    fn __repr__(&self) -> String {
+        let set: String = self.assignments.iter().map(|a| format!(", {a:?}")).collect();
+        format!("Walker({:?}{set})", self.model)
+    }
+}
+
+#[pymodule]
+fn _ambler(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Walker>()?;
+    m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
+
+/// The built-in models and walker files: `(name, title, source)`.
+#[pyfunction]
+fn models() -> Vec<(String, String, String)> {
+    let built_in = ambler::walkers::MODELS.iter().map(|m| (m.name.into(), m.title.into(), m.source.into()));
+    let files = ambler::walkers::FILE_MODELS.iter().filter_map(|(n, _)| {
+        ambler::walkers::file_model_info(n)
+            .ok()
+            .flatten()
+            .map(|m| (m.name.to_string(), m.title.to_string(), m.source.to_string()))
+    });
+    built_in.chain(files).collect()
+}
