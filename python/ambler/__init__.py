@@ -25,6 +25,7 @@ __all__ = [
     "Basin",
     "Bifurcation",
     "ComputationError",
+    "Control",
     "Figure",
     "Gait",
     "Param",
@@ -290,6 +291,41 @@ class Basin(_Figures):
         return f"Basin({self.x_variable} x {self.y_variable}, {self.outcome.size} cells)"
 
 
+class Control:
+    """A controlled walk (``ambler control``): the linearised stride function at the gait
+    (``b``, ``c``, ``d`` as McGeer 1991 eqs. 23-25), the controller's ``gain``, and per step the
+    ``input`` used, the ``start`` state, ``step_length``, ``foothold`` and the energy."""
+
+    def __init__(self, d: dict[str, Any]):
+        self.gait: str = d["gait"]
+        self.inputs: list[str] = d["inputs"]
+        self.u_star: list[float] = d["u_star"]
+        self.x_star: np.ndarray = d["x_star"]
+        self.b = np.array(d["b"], dtype=float)
+        self.c = np.array(d["c"], dtype=float)
+        self.d = np.array(d["d"], dtype=float)
+        self.gain = np.array(d["gain"], dtype=float)
+        self.direction: list[float] | None = d.get("direction")
+        self.closed_loop_multipliers: np.ndarray = d["closed_loop_multipliers"]
+        self.step = np.asarray(d["step"], dtype=np.int64)
+        self.input = np.array(d["input"], dtype=float).reshape(len(self.step), len(self.inputs))
+        self.saturated = np.asarray(d["saturated"], dtype=bool)
+        self.start: np.ndarray = d["start"]
+        self.period: np.ndarray = d["period"]
+        self.step_length: np.ndarray = d["step_length"]
+        self.foothold: np.ndarray = d["foothold"]
+        self.target = np.array([np.nan if t is None else t for t in d["target"]], dtype=float)
+        self.state_error = np.array([np.nan if t is None else t for t in d["state_error"]], dtype=float)
+        self.swing_work: np.ndarray = d["swing_work"]
+        self.impulse_work: np.ndarray = d["impulse_work"]
+        self.gravity_work: np.ndarray = d["gravity_work"]
+        self.collision_loss: np.ndarray = d["collision_loss"]
+        self.stopped: str | None = d["stopped"]
+
+    def __repr__(self) -> str:
+        return f"Control({', '.join(self.inputs)} on the {self.gait} gait, {len(self.step)} steps)"
+
+
 class Walker:
     """A walker: a built-in model (``ambler.models()``) or a walker file, with parameters.
 
@@ -452,6 +488,27 @@ class Walker:
         ``grid = (nx, ny)``, walking each cell up to ``steps`` steps; the other state variables
         from ``at`` or the stable gait. ``ambler.dask.basin`` runs the same on a cluster."""
         return Basin(self._w.basin(*_basin_args(x, y, grid, steps, at), threads, None, figures))
+
+    def control(
+        self,
+        inputs: str | Sequence[str],
+        *,
+        footholds: Sequence[float] | None = None,
+        exact: bool = False,
+        q: float = 1.0,
+        r: float = 1.0,
+        steps: int | None = None,
+        gait: str | None = None,
+        perturb: Mapping[str, float] | None = None,
+    ) -> Control:
+        """Step-to-step control (``ambler control``) by the parameters ``inputs``: discrete LQR
+        with ``Q = q I``, ``R = r`` (default), or with ``footholds`` McGeer's footfall law onto
+        those positions (``exact``: then Newton on each stride)."""
+        names = [inputs] if isinstance(inputs, str) else list(inputs)
+        holds = None if footholds is None else [float(f) for f in footholds]
+        return Control(
+            self._w.control(names, holds, exact, float(q), float(r), steps, gait, _state_text(perturb))
+        )
 
     def __repr__(self) -> str:
         return repr(self._w)

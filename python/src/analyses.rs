@@ -747,3 +747,123 @@ fn basin_dict<'py, const N: usize, M: W<N>>(
     }
     Ok(out)
 }
+
+// ---------------------------------------------------------------- control
+
+/// Difference step of the input and state derivatives (`ambler control`'s).
+const CONTROL_H: f64 = 1e-6;
+
+/// A controller as `ambler control` takes it: `--lqr` with `(q, r)`, or `--footholds` with
+/// the positions (and `--exact`).
+pub enum ControlKind {
+    Lqr { q: f64, r: f64 },
+    Footfall { footholds: Vec<f64>, exact: bool },
+}
+
+pub fn control<'py>(
+    py: Python<'py>,
+    me: &Walker,
+    inputs: Vec<String>,
+    kind: ControlKind,
+    steps: Option<usize>,
+    gait: Option<&str>,
+    perturb: Option<&str>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use ambler::control::{Controller, check_inputs, footfall_law, linearise, lqr_design, run_controlled};
+    if let Some(n) = steps
+        && !(1..=100_000).contains(&n)
+    {
+        return Err(parameter(format!("steps {n} is outside its valid range [1, 100000]")));
+    }
+    if inputs.is_empty() {
+        return Err(parameter("control needs at least one input parameter".into()));
+    }
+    with_walker!(&me.walker, w => {
+        for input in &inputs {
+            if !w.params().specs.iter().any(|s| s.name == input) {
+                let names: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
+                return Err(parameter(format!(
+                    "{} has no parameter '{input}' to use as an input; its parameters are: {}",
+                    w.name(),
+                    names.join(", ")
+                )));
+            }
+        }
+        check_inputs(w, &inputs).map_err(from_ambler)?;
+        let options = me.options;
+        let lqr = matches!(kind, ControlKind::Lqr { .. });
+        let search = py.detach(|| find_gaits(w, options));
+        if search.gaits.is_empty() {
+            return Err(computation(format!(
+                "no gait found for {} to control{}",
+                w.name(),
+                search.failures.first().map(|f| format!(" ({f})")).unwrap_or_default()
+            )));
+        }
+        // the gait named, else an unstable one for LQR and a stable one for footfall control
+        let g = match gait {
+            Some(_) => pick_gait(&search.gaits, gait)?,
+            None => search.gaits.iter().find(|g| g.stable != lqr).unwrap_or(&search.gaits[0]),
+        };
+        let lin = py.detach(|| linearise(w, options, &g.fixed_point, &inputs, CONTROL_H)).map_err(from_ambler)?;
+        let mut x0 = g.fixed_point.state;
+        if let Some(p) = perturb {
+            let d = parse_state(w, p, false)?;
+            for i in 0..x0.len() {
+                x0[i] += d[i].unwrap_or(0.0);
+            }
+        }
+        let out = PyDict::new(py);
+        let (controller, n) = match kind {
+            ControlKind::Lqr { q, r } => {
+                let d = lqr_design(&lin, q, r).map_err(from_ambler)?;
+                out.set_item("gain", d.k.iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
+                let cl: Vec<_> = d.closed_loop.iter().map(|m| m.value).collect();
+                out.set_item("closed_loop_multipliers", complex(py, &cl))?;
+                (Controller::Lqr { u_star: lin.u_star.clone(), x_star: lin.x_star, k: d.k }, steps.unwrap_or(40))
+            }
+            ControlKind::Footfall { footholds, exact } => {
+                if let Some(n) = steps
+                    && n > footholds.len()
+                {
+                    return Err(parameter(format!(
+                        "steps {n} asks for more steps than the {} footholds given",
+                        footholds.len()
+                    )));
+                }
+                let law = footfall_law(&lin).map_err(from_ambler)?;
+                out.set_item("gain", law.gain.iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
+                out.set_item("direction", law.direction.clone())?;
+                let cl: Vec<_> = law.closed_loop.iter().map(|m| m.value).collect();
+                out.set_item("closed_loop_multipliers", complex(py, &cl))?;
+                let n = steps.unwrap_or(footholds.len());
+                (Controller::Footfall { law: Box::new(law), footholds, exact }, n)
+            }
+        };
+        let run = py.detach(|| run_controlled(w, options, &inputs, &x0, &controller, n)).map_err(from_ambler)?;
+        out.set_item("gait", &g.name)?;
+        out.set_item("inputs", inputs.clone())?;
+        out.set_item("u_star", lin.u_star.clone())?;
+        out.set_item("x_star", vector(py, &lin.x_star))?;
+        out.set_item("b", lin.b.iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
+        out.set_item("c", lin.c.to_vec())?;
+        out.set_item("d", lin.d.clone())?;
+        let s = &run.steps;
+        out.set_item("step", s.iter().map(|s| s.step).collect::<Vec<_>>())?;
+        out.set_item("input", s.iter().map(|s| s.input.clone()).collect::<Vec<_>>())?;
+        out.set_item("saturated", s.iter().map(|s| s.saturated).collect::<Vec<_>>())?;
+        out.set_item("start", matrix(py, &s.iter().map(|s| s.start).collect::<Vec<_>>()))?;
+        out.set_item("period", vector(py, &s.iter().map(|s| s.period).collect::<Vec<_>>()))?;
+        out.set_item("step_length", vector(py, &s.iter().map(|s| s.step_length).collect::<Vec<_>>()))?;
+        out.set_item("foothold", vector(py, &s.iter().map(|s| s.foothold).collect::<Vec<_>>()))?;
+        out.set_item("target", s.iter().map(|s| s.target).collect::<Vec<_>>())?;
+        out.set_item("state_error", s.iter().map(|s| s.state_error).collect::<Vec<_>>())?;
+        let e = |f: fn(&ambler::control::StepEnergy) -> f64| s.iter().map(|s| f(&s.energy)).collect::<Vec<_>>();
+        out.set_item("swing_work", vector(py, &e(|e| e.swing_work)))?;
+        out.set_item("impulse_work", vector(py, &e(|e| e.impulse_work)))?;
+        out.set_item("gravity_work", vector(py, &e(|e| e.gravity_work)))?;
+        out.set_item("collision_loss", vector(py, &e(|e| e.collision_loss)))?;
+        out.set_item("stopped", run.stopped.clone())?;
+        Ok(out)
+    })
+}

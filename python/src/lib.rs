@@ -229,6 +229,40 @@ impl Walker {
         analyses::basin(py, self, &analyses::BasinArgs { x, y, grid, steps, at }, threads, cells, figures)
     }
 
+    /// Step-to-step control of a gait by the parameters `inputs`: LQR with weights `(q, r)`
+    /// when `footholds` is `None`, else McGeer's footfall law onto the footholds.
+    #[pyo3(signature = (inputs, footholds, exact, q, r, steps, gait, perturb))]
+    #[allow(clippy::too_many_arguments)]
+    fn control<'py>(
+        &self,
+        py: Python<'py>,
+        inputs: Vec<String>,
+        footholds: Option<Vec<f64>>,
+        exact: bool,
+        q: f64,
+        r: f64,
+        steps: Option<usize>,
+        gait: Option<&str>,
+        perturb: Option<&str>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let kind = match footholds {
+            Some(footholds) => {
+                // checked as a footholds file is: finite, increasing, at least one
+                let text: Vec<String> = footholds.iter().map(|v| format!("{v:?}")).collect();
+                let footholds =
+                    ambler::control::read_footholds(&text.join("\n")).map_err(errors::from_ambler)?;
+                analyses::ControlKind::Footfall { footholds, exact }
+            }
+            None if exact => {
+                return Err(errors::parameter(
+                    "exact refines footfall control; it does nothing with LQR".into(),
+                ));
+            }
+            None => analyses::ControlKind::Lqr { q, r },
+        };
+        analyses::control(py, self, inputs, kind, steps, gait, perturb)
+    }
+
     fn __repr__(&self) -> String {
         let set: String = self.assignments.iter().map(|a| format!(", {a:?}")).collect();
         format!("Walker({:?}{set})", self.model)

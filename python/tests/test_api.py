@@ -102,3 +102,11 @@ def test_to_pandas():
 def test_models_are_listed():
     names = [m[0] for m in ambler.models()]
     assert {"simplest", "compass", "rimless", "mcgeer-kneed"} <= set(names)
+
+
+def test_bad_footholds_are_refused_as_a_footholds_file_is():
+    w = ambler.Walker("compass", slope="3deg")
+    with pytest.raises(ambler.ParameterError, match=r"line 2: '0.4' must be a finite position ahead of the previous"):
+        w.control("hip_torque", footholds=[0.5, 0.4])
+    with pytest.raises(ambler.ParameterError, match="has no parameter 'torque' to use as an input"):
+        w.control("torque")

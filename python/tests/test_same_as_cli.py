@@ -131,3 +131,39 @@ def test_basin_is_the_command_lines(ambler_cli, tmp_path):
         assert r[2] == b.outcome[j, i]
         assert r[3] == (b.gait[j, i] if b.outcome[j, i] == "converged" else "")
         assert int(r[5]) == b.steps[j, i]
+
+
+def test_control_lqr_is_the_command_lines(ambler_cli):
+    w = ambler.Walker("simplest", slope=0.0, pushoff=0.02)
+    c = w.control("pushoff", perturb={"theta_dot": -2e-4}, steps=12)
+    cli = json.loads(ambler_cli("control", *w.cli_args, "--input", "pushoff", "--lqr",
+                                "--perturb", "theta_dot=-2e-4", "--steps", "12", "--json"))
+    assert c.gait == cli["gait"] and c.u_star == cli["u_star"]
+    same(c.b, cli["b"], "B")
+    same(c.c, cli["c"], "C")
+    same(c.d, cli["d"], "D")
+    same(c.gain, cli["design"]["gain"], "LQR gain")
+    same(np.stack([c.closed_loop_multipliers.real, c.closed_loop_multipliers.imag], axis=1),
+         cli["design"]["closed_loop_eigenvalues"], "closed-loop multipliers")
+    steps = cli["steps"]
+    assert len(steps) == len(c.step) == 12
+    same(c.input, [s["inputs"] for s in steps], "inputs")
+    same(c.start, [s["start"] for s in steps], "start states")
+    same(c.step_length, [s["step_length"] for s in steps], "step lengths")
+    same(c.state_error, [s["state_error"] for s in steps], "state errors")
+    same(c.collision_loss, [s["energy"]["collision_loss"] for s in steps], "collision loss")
+
+
+def test_control_footfall_is_the_command_lines(ambler_cli):
+    import pathlib
+
+    holds_file = pathlib.Path(__file__).resolve().parents[2] / "docs" / "footholds-compass.txt"
+    holds = [float(line.split("#")[0]) for line in holds_file.read_text().splitlines() if line.split("#")[0].strip()]
+    w = ambler.Walker("compass", slope="3deg")
+    c = w.control("hip_torque", footholds=holds)
+    cli = json.loads(ambler_cli("control", *w.cli_args, "--input", "hip_torque", "--footholds", str(holds_file), "--json"))
+    steps = cli["steps"]
+    assert len(steps) == len(c.step) == len(holds)
+    same(c.input, [s["inputs"] for s in steps], "inputs")
+    same(c.foothold, [s["foothold"] for s in steps], "footholds reached")
+    same(c.start, [s["start"] for s in steps], "start states")
