@@ -6,12 +6,14 @@
 //! (stride function, fixed points, stability), [`control`] (powered gaits, energetics,
 //! step-to-step control), [`biomech`] (the gait lab: human walking data, inverse dynamics),
 //! [`human`] (whole-body models of human walking on the multibody core),
-//! with [`io`] (files written whole or not at all) beside them; the `ambler` command is a thin
+//! with [`io`] (files written whole or not at all) and [`export`] (walkers for other tools)
+//! beside them; the `ambler` command is a thin
 //! layer over these.
 
 pub mod biomech;
 pub mod control;
 pub mod error;
+pub mod export;
 pub mod gait;
 pub mod human;
 pub mod hybrid;

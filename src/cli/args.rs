@@ -76,6 +76,8 @@ pub enum Command {
     /// Track coloured markers through frames: angles, rates, accelerations, and the model
     /// set against them.
     Track(super::track::TrackArgs),
+    /// Write a walker for another tool: MuJoCo's MJCF, with a keyframe at the start of a gait.
+    Export(super::export::ExportArgs),
     /// Step-to-step control of a gait by one input or several (any parameters, changed
     /// between steps): discrete LQR, or footfall control onto footholds.
     Control {

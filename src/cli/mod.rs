@@ -12,6 +12,7 @@ mod checkpoint;
 mod contour;
 mod control;
 mod cycle;
+mod export;
 mod gait;
 mod gait_output;
 mod gait_report;
@@ -62,6 +63,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::SevenLink(a) => seven_link::run(&a),
         Command::Render(a) => render::run(&a),
         Command::Track(a) => track::run(&a),
+        Command::Export(a) => export::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,
