@@ -38,7 +38,15 @@ class Walker:
         self, param: str, from_: str, to: str, log: bool, points: int, transient: int, keep: int, figures: bool
     ) -> dict[str, Any]: ...
     def basin_cells(
-        self, x: str, y: str, grid: tuple[int, int], steps: int, at: str | None, start: int, stop: int
+        self,
+        x: str,
+        y: str,
+        grid: tuple[int, int],
+        steps: int,
+        at: str | None,
+        start: int,
+        stop: int,
+        plan: tuple[list[float], list[tuple[str, list[list[float]]]]] | None = None,
     ) -> str: ...
     def basin(
         self,
@@ -62,3 +70,6 @@ class Walker:
         gait: str | None,
         perturb: str | None,
     ) -> dict[str, Any]: ...
+    def basin_plan(
+        self, x: str, y: str, grid: tuple[int, int], steps: int, at: str | None
+    ) -> tuple[list[float], list[tuple[str, list[list[float]]]]]: ...

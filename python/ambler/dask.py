@@ -38,9 +38,10 @@ def tile_ranges(cells: int, tiles: int) -> list[tuple[int, int]]:
     return [(i * cells // tiles, (i + 1) * cells // tiles) for i in range(tiles)]
 
 
-def _tile(walker: Walker, args: tuple, start: int, stop: int) -> str:
-    """One task: the cells ``start..stop`` as JSON text (runs on a worker)."""
-    return walker._w.basin_cells(*args, start, stop)
+def _tile(walker: Walker, args: tuple, start: int, stop: int, plan: tuple) -> str:
+    """One task: the cells ``start..stop`` as JSON text (runs on a worker); ``plan`` holds the
+    base state and attractors found once on the client."""
+    return walker._w.basin_cells(*args, start, stop, plan)
 
 
 def _write_whole(path: pathlib.Path, text: str) -> None:
@@ -107,7 +108,8 @@ def basin(
             if p.exists():
                 texts[i] = p.read_text(encoding="utf-8")
     todo = [i for i in range(len(ranges)) if i not in texts]
-    futures = {client.submit(_tile, walker, args, *ranges[i], pure=False): i for i in todo}
+    plan_data = walker._w.basin_plan(*args) if todo else None
+    futures = {client.submit(_tile, walker, args, *ranges[i], plan_data, pure=False): i for i in todo}
     for f in as_completed(list(futures)):
         i = futures[f]
         texts[i] = f.result()

@@ -581,12 +581,14 @@ fn parse_axis<const N: usize, M: W<N>>(w: &M, flag: &str, text: &str, cells: usi
 }
 
 /// The basin's spec, built as `ambler basin` builds it: the other state variables from `at`
-/// or the stable gait (else the first), the stable gaits as attractors.
+/// or the stable gait (else the first), the stable gaits as attractors; without `search`,
+/// the slice checked and no base state or attractors (for [`with_plan`]).
 fn basin_spec<const N: usize, M: W<N> + Sync>(
     py: Python<'_>,
     w: &M,
     options: Options,
     a: &BasinArgs,
+    search: bool,
 ) -> PyResult<BasinSpec<N>> {
     let (nx, ny) = a.grid;
     if !(1..=MAX_AXIS_CELLS).contains(&nx) || !(1..=MAX_AXIS_CELLS).contains(&ny) {
@@ -608,6 +610,16 @@ fn basin_spec<const N: usize, M: W<N> + Sync>(
             "x and y are both '{}': choose two different state variables",
             w.state_names()[x.index]
         )));
+    }
+    if !search {
+        return Ok(BasinSpec {
+            x,
+            y,
+            base: [0.0; N],
+            steps: a.steps,
+            attractors: Vec::new(),
+            integrator: options,
+        });
     }
     let search = py.detach(|| find_gaits(w, options));
     let given = a.at.map(|t| parse_state(w, t, false)).transpose()?;
@@ -637,15 +649,49 @@ fn basin_spec<const N: usize, M: W<N> + Sync>(
     })
 }
 
+/// The parts of a basin's spec that come from the gait search: the base state and the
+/// attractors `(name, points)`, so that tiles computed elsewhere need not search again.
+pub type BasinPlan = (Vec<f64>, Vec<(String, Vec<Vec<f64>>)>);
+
+pub fn basin_plan(py: Python<'_>, me: &Walker, a: &BasinArgs) -> PyResult<BasinPlan> {
+    with_walker!(&me.walker, w => {
+        let spec = basin_spec(py, w, me.options, a, true)?;
+        let attractors =
+            spec.attractors.iter().map(|t| (t.name.clone(), t.points.iter().map(|p| p.to_vec()).collect())).collect();
+        Ok((spec.base.to_vec(), attractors))
+    })
+}
+
+/// `spec` with the base state and attractors of `plan`.
+fn with_plan<const N: usize>(mut spec: BasinSpec<N>, plan: &BasinPlan) -> PyResult<BasinSpec<N>> {
+    let state = |v: &[f64]| -> PyResult<[f64; N]> {
+        v.try_into().map_err(|_| {
+            parameter(format!("a basin plan's state has {} values; the walker has {N}", v.len()))
+        })
+    };
+    spec.base = state(&plan.0)?;
+    let mut attractors = Vec::with_capacity(plan.1.len());
+    for (name, pts) in &plan.1 {
+        let points = pts.iter().map(|p| state(p)).collect::<PyResult<Vec<_>>>()?;
+        attractors.push(ambler::gait::Attractor { name: name.clone(), points });
+    }
+    spec.attractors = attractors;
+    Ok(spec)
+}
+
 pub fn basin_cells(
     py: Python<'_>,
     me: &Walker,
     a: &BasinArgs,
-    start: usize,
-    stop: usize,
+    (start, stop): (usize, usize),
+    plan: Option<BasinPlan>,
 ) -> PyResult<String> {
     with_walker!(&me.walker, w => {
-        let spec = basin_spec(py, w, me.options, a)?;
+        let spec = match &plan {
+            // the slice checked, the gait search skipped: the plan holds its results
+            Some(p) => with_plan(basin_spec(py, w, me.options, a, false)?, p)?,
+            None => basin_spec(py, w, me.options, a, true)?,
+        };
         if start > stop || stop > spec.len() {
             return Err(parameter(format!("cells {start}..{stop} are not within the basin's {} cells", spec.len())));
         }
@@ -671,7 +717,7 @@ pub fn basin<'py>(
         return Err(parameter(format!("threads {t} is outside its valid range [1, 1024]")));
     }
     with_walker!(&me.walker, w => {
-        let spec = basin_spec(py, w, me.options, a)?;
+        let spec = basin_spec(py, w, me.options, a, true)?;
         let cells: Vec<Cell> = match tiles {
             None => py.detach(|| basin_cells_of(w, &spec, threads, &[], &|_, _| {})),
             Some(texts) => {

@@ -194,7 +194,8 @@ impl Walker {
 
     /// The cells `start..stop` of a basin (row-major, x fastest) as JSON text, classified on
     /// this thread: one tile of a basin split over many machines.
-    #[pyo3(signature = (x, y, grid, steps, at, start, stop))]
+    /// With `plan` (from `basin_plan`) the gait search is not repeated.
+    #[pyo3(signature = (x, y, grid, steps, at, start, stop, plan = None))]
     #[allow(clippy::too_many_arguments)]
     fn basin_cells(
         &self,
@@ -206,8 +207,23 @@ impl Walker {
         at: Option<&str>,
         start: usize,
         stop: usize,
+        plan: Option<analyses::BasinPlan>,
     ) -> PyResult<String> {
-        analyses::basin_cells(py, self, &analyses::BasinArgs { x, y, grid, steps, at }, start, stop)
+        analyses::basin_cells(py, self, &analyses::BasinArgs { x, y, grid, steps, at }, (start, stop), plan)
+    }
+
+    /// The base state and the attractors `(name, points)` of a basin: the gait search's part
+    /// of it, done once for all its tiles.
+    fn basin_plan(
+        &self,
+        py: Python<'_>,
+        x: &str,
+        y: &str,
+        grid: (usize, usize),
+        steps: usize,
+        at: Option<&str>,
+    ) -> PyResult<analyses::BasinPlan> {
+        analyses::basin_plan(py, self, &analyses::BasinArgs { x, y, grid, steps, at })
     }
 
     /// The basin, computed on `threads` threads, or assembled from `cells` (the JSON texts of
