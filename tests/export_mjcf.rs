@@ -20,11 +20,13 @@ fn attr(xml: &str, tag_start: &str, name: &str) -> Vec<f64> {
 #[test]
 fn masses_add_up_and_the_keyframe_is_the_gaits_start() {
     let AnyWalker::Mech6(w) = build("mcgeer-kneed", &[]).unwrap() else { panic!("6-dimensional") };
-    let gait = find_gaits(&w, Options::default()).gaits.into_iter().find(|g| g.stable).expect("a stable gait");
+    let gait =
+        find_gaits(&w, Options::default()).gaits.into_iter().find(|g| g.stable).expect("a stable gait");
     let x = gait.fixed_point.state;
     let out = mjcf(&w, &x, "long-period").unwrap();
     // every mass of the model, once (McGeer's walker is scaled: total mass 1)
-    let total: f64 = out.xml.match_indices("mass=\"").map(|(i, _)| attr(&out.xml[i - 1..], " mass", "mass")[0]).sum();
+    let total: f64 =
+        out.xml.match_indices("mass=\"").map(|(i, _)| attr(&out.xml[i - 1..], " mass", "mass")[0]).sum();
     let model_total: f64 = w.model.bodies.iter().map(|b| b.mass).sum();
     assert!((total - model_total).abs() < 1e-12, "{total} against {model_total}");
     // qpos: the hip where Ambler's stick figure has it, then each leg's hip and knee angles
@@ -63,7 +65,9 @@ fn bad_requests_fail_and_write_nothing() {
     let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_ambler")).args(args).output().unwrap();
     let txt = dir.join("walker.txt");
     let o = run(&["export", "mcgeer-kneed", "--mjcf", txt.to_str().unwrap()]);
-    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("MJCF is written as FILE.xml"));
+    assert!(
+        !o.status.success() && String::from_utf8_lossy(&o.stderr).contains("MJCF is written as FILE.xml")
+    );
     let xml = dir.join("simplest.xml");
     let o = run(&["export", "simplest", "--mjcf", xml.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&o.stderr);
