@@ -13,6 +13,7 @@ mod contour;
 mod control;
 mod cycle;
 mod design;
+mod export;
 mod gait;
 mod gait_output;
 mod gait_report;
@@ -64,6 +65,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::SevenLink(a) => seven_link::run(&a),
         Command::Render(a) => render::run(&a),
         Command::Track(a) => track::run(&a),
+        Command::Export(a) => export::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {
             control::run(
                 &walker,

@@ -1,0 +1,75 @@
+"""Type stubs of the native module. Use the wrappers in ``ambler`` (``ambler.Walker``): these
+functions return plain dicts that the wrappers turn into result classes."""
+
+from typing import Any
+
+__version__: str
+
+def models() -> list[tuple[str, str, str]]: ...
+
+class Walker:
+    def __init__(
+        self, model: str, assignments: list[str] = ..., integrator: str = "dop853", tol: float | None = None
+    ) -> None: ...
+    def with_assignment(self, assignment: str) -> Walker: ...
+    @property
+    def model(self) -> str: ...
+    @property
+    def assignments(self) -> list[str]: ...
+    @property
+    def integrator(self) -> str: ...
+    @property
+    def tol(self) -> float | None: ...
+    @property
+    def name(self) -> str: ...
+    def params(self) -> list[dict[str, Any]]: ...
+    def derived(self) -> list[str]: ...
+    def state(self) -> tuple[list[str], list[str]]: ...
+    def units(self) -> tuple[str, str, str, str]: ...
+    def slope(self) -> float: ...
+    def cycle(self, figures: bool) -> dict[str, Any]: ...
+    def simulate(
+        self, steps: int, start: str, perturb: str | None, sample_dt: float, figures: bool
+    ) -> dict[str, Any]: ...
+    def sweep(
+        self, param: str, from_: str, to: str, log: bool, max_period: int, figures: bool
+    ) -> dict[str, Any]: ...
+    def bifurcation(
+        self, param: str, from_: str, to: str, log: bool, points: int, transient: int, keep: int, figures: bool
+    ) -> dict[str, Any]: ...
+    def basin_cells(
+        self,
+        x: str,
+        y: str,
+        grid: tuple[int, int],
+        steps: int,
+        at: str | None,
+        start: int,
+        stop: int,
+        plan: tuple[list[float], list[tuple[str, list[list[float]]]]] | None = None,
+    ) -> str: ...
+    def basin(
+        self,
+        x: str,
+        y: str,
+        grid: tuple[int, int],
+        steps: int,
+        at: str | None,
+        threads: int | None,
+        cells: list[str] | None,
+        figures: bool,
+    ) -> dict[str, Any]: ...
+    def control(
+        self,
+        inputs: list[str],
+        footholds: list[float] | None,
+        exact: bool,
+        q: float,
+        r: float,
+        steps: int | None,
+        gait: str | None,
+        perturb: str | None,
+    ) -> dict[str, Any]: ...
+    def basin_plan(
+        self, x: str, y: str, grid: tuple[int, int], steps: int, at: str | None
+    ) -> tuple[list[float], list[tuple[str, list[list[float]]]]]: ...
