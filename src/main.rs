@@ -13,6 +13,11 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
+    // the verb that moved under `ambler human`
+    if std::env::args().nth(1).as_deref() == Some("seven-link") {
+        eprintln!("error: `ambler seven-link` is now `ambler human seven-link`");
+        return ExitCode::from(2);
+    }
     let args = cli::Cli::parse();
     match run(args) {
         Ok(()) => ExitCode::SUCCESS,

@@ -362,7 +362,7 @@ fn tracked_model_walks_the_stride() {
     assert!(rms < 0.4, "against the plates: RMS {rms} BW");
 }
 
-/// Bad input to `ambler seven-link`: a message naming the value, a non-zero exit, no file.
+/// Bad input to `ambler human seven-link`: a message naming the value, a non-zero exit, no file.
 #[test]
 fn bad_input_is_named_and_nothing_is_written() {
     let dir = std::env::temp_dir().join(format!("ambler-seven-link-cli-{}", std::process::id()));
@@ -383,7 +383,7 @@ fn bad_input_is_named_and_nothing_is_written() {
     ];
     for (args, says) in cases {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_ambler"))
-            .args(["seven-link", trial, "--out", out])
+            .args(["human", "seven-link", trial, "--out", out])
             .args(args)
             .output()
             .unwrap();

@@ -54,12 +54,9 @@ pub enum Command {
     Stability(super::stability::StabilityArgs),
     /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
     Gait(super::gait::GaitArgs),
-    /// The nine-segment human model on a C3D trial: whole-body inverse dynamics through single
-    /// and double support.
+    /// The human body on a C3D trial: whole-body inverse dynamics of the nine-segment model,
+    /// its forward simulation, and the seven-link model with spring-damper feet.
     Human(super::human::HumanArgs),
-    /// The seven-link model of seed 001 with spring-damper feet on a gait trial's stride:
-    /// ground forces, mass centre and driving torques.
-    SevenLink(super::seven_link::SevenLinkArgs),
     /// Basin of attraction on a 2-D slice of start-of-step states.
     Basin(super::basin::BasinArgs),
     /// Rough terrain by Monte Carlo: walkers from a gait until they fall; mean steps to

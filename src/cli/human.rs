@@ -1,4 +1,4 @@
-//! `ambler human ...`: the nine-segment human model on a C3D trial.
+//! `ambler human inverse|seven-link|simulate TRIAL.c3d`: the human models on a C3D trial.
 
 use super::output::{check_targets, write_atomic};
 use ambler::biomech::io::C3d;
@@ -22,6 +22,12 @@ pub enum HumanCommand {
     /// Whole-body inverse dynamics of the nine-segment model: every joint moment through single
     /// and double support, with the plates and with kinematics alone.
     Inverse(HumanInverseArgs),
+    /// The seven-link model of seed 001 with spring-damper feet on a gait trial's stride:
+    /// ground forces, mass centre and driving torques.
+    SevenLink(super::seven_link::SevenLinkArgs),
+    /// Forward simulation of the nine-segment model driven by the inverse-dynamics moments,
+    /// open loop or tracking the measured motion.
+    Simulate(super::human_simulate::HumanSimulateArgs),
 }
 
 #[derive(Args, Debug)]
@@ -39,6 +45,8 @@ pub struct HumanInverseArgs {
 pub fn run(a: &HumanArgs) -> Result<()> {
     match &a.command {
         HumanCommand::Inverse(i) => inverse(i),
+        HumanCommand::SevenLink(s) => super::seven_link::run(s),
+        HumanCommand::Simulate(s) => super::human_simulate::run(s),
     }
 }
 
@@ -52,10 +60,7 @@ fn inverse(a: &HumanInverseArgs) -> Result<()> {
     {
         bail!("--out {}: give a .csv file", out.display());
     }
-    let (body, body_name) = match &a.body {
-        Some(p) => (HumanBody::from_toml(p)?, p.display().to_string()),
-        None => (HumanBody::nine_segment(), "built in: models/human/nine-segment.toml".to_string()),
-    };
+    let (body, body_name) = load_body(a.body.as_deref())?;
     let c3d = C3d::read(&a.file)?;
     let motion = trial_motion(&c3d, &default_settings(None))?;
     let mut model = NineSegment::new(&body)?;
@@ -67,6 +72,14 @@ fn inverse(a: &HumanInverseArgs) -> Result<()> {
         outln!("results: {} ({} frames, {cols} columns)", out.display(), wb.frames.len());
     }
     Ok(())
+}
+
+/// The body file at `path`, or the built-in one; with its name for the output.
+pub fn load_body(path: Option<&std::path::Path>) -> Result<(HumanBody, String)> {
+    Ok(match path {
+        Some(p) => (HumanBody::from_toml(p)?, p.display().to_string()),
+        None => (HumanBody::nine_segment(), "built in: models/human/nine-segment.toml".to_string()),
+    })
 }
 
 fn summary(c3d: &C3d, body: &HumanBody, body_name: &str, motion: &TrialMotion, wb: &WholeBodyInverse) {

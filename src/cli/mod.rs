@@ -17,6 +17,7 @@ mod gait_output;
 mod gait_report;
 mod grid;
 mod human;
+mod human_simulate;
 mod metastable;
 mod models;
 mod passage;
@@ -59,7 +60,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Roughness(a) => roughness::run(&a),
         Command::Gait(a) => gait::run(&a),
         Command::Human(a) => human::run(&a),
-        Command::SevenLink(a) => seven_link::run(&a),
         Command::Render(a) => render::run(&a),
         Command::Track(a) => track::run(&a),
         Command::Control { walker, input, lqr, footholds, steps, gait, perturb, q, r, exact, json, out } => {

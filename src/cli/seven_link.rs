@@ -1,4 +1,4 @@
-//! `ambler seven-link TRIAL.c3d`: the seven-link model of seed 001 with spring-damper feet,
+//! `ambler human seven-link TRIAL.c3d`: the seven-link model of seed 001 with spring-damper feet,
 //! its joints on the trial's measured stride (or driven by torques with tracking feedback).
 
 use super::output::{check_targets, write_atomic};

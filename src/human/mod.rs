@@ -11,6 +11,7 @@ pub mod seven_link;
 pub mod seven_link_fit;
 pub mod seven_link_motion;
 pub mod seven_link_sim;
+pub mod simulate;
 pub mod trial_motion;
 
 pub use error::HumanError;

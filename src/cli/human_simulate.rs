@@ -1,0 +1,289 @@
+//! `ambler human simulate TRIAL.c3d`: the nine-segment model driven forward by its
+//! inverse-dynamics moments through one gait cycle of the trial, open loop or tracked.
+
+use super::human::load_body;
+use super::output::{check_targets, write_atomic};
+use super::plot::write_figures;
+use ambler::biomech::io::C3d;
+use ambler::human::inverse::whole_body_inverse;
+use ambler::human::nine_segment::NineSegment;
+use ambler::human::simulate::{
+    DRIVEN, DRIVEN_NAMES, Moments, Simulation, SimulationSettings, Tracking, simulate,
+};
+use ambler::human::trial_motion::{default_settings, trial_motion};
+use ambler::viz::plot::Figure;
+use anyhow::{Result, bail};
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct HumanSimulateArgs {
+    /// A C3D trial.
+    pub file: PathBuf,
+    /// A human body file (default: the built-in models/human/nine-segment.toml).
+    #[arg(long)]
+    pub body: Option<PathBuf>,
+    /// Feedback on the measured motion: none (open loop) or pd.
+    #[arg(long, default_value = "none")]
+    pub track: String,
+    /// Proportional gain of pd [N m/rad] [default: 3000].
+    #[arg(long, allow_negative_numbers = true)]
+    pub kp: Option<f64>,
+    /// Derivative gain of pd [N m s/rad] [default: 100].
+    #[arg(long, allow_negative_numbers = true)]
+    pub kd: Option<f64>,
+    /// Which inverse-dynamics moments drive the model: plates or kinematic (kinematics alone).
+    #[arg(long, default_value = "plates")]
+    pub moments: String,
+    /// Gravitational acceleration [m/s^2] of the model, for inverse and forward dynamics alike
+    /// (default: the body file's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub gravity: Option<f64>,
+    /// Which gait cycle of the trial (0 the first), right foot strike to right foot strike.
+    #[arg(long, default_value_t = 1)]
+    pub stride: usize,
+    /// Tolerance (relative and absolute) of dop853, in [1e-14, 1e-2].
+    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
+    pub tol: f64,
+    /// Write every frame (coordinates simulated and measured, moments, ground forces) here (CSV).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Draw the joint angles (simulated and measured) to FILE.svg|png, or also the ground
+    /// forces into a folder.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print one JSON object instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn tracking(a: &HumanSimulateArgs) -> Result<Tracking> {
+    let gain = |v: Option<f64>, default: f64, flag: &str| -> Result<f64> {
+        let g = v.unwrap_or(default);
+        if !(g.is_finite() && (0.0..=1e7).contains(&g)) {
+            bail!("--{flag} {} is outside its valid range [0, 1e7]", ambler::io::shortest(g));
+        }
+        Ok(g)
+    };
+    Ok(match a.track.as_str() {
+        "none" => {
+            if a.kp.is_some() || a.kd.is_some() {
+                bail!("--kp and --kd set the feedback of --track pd; --track is none");
+            }
+            Tracking::None
+        }
+        "pd" => Tracking::Pd { kp: gain(a.kp, 3000.0, "kp")?, kd: gain(a.kd, 100.0, "kd")? },
+        other => bail!("--track '{other}': choose none or pd"),
+    })
+}
+
+pub fn run(a: &HumanSimulateArgs) -> Result<()> {
+    check_targets([a.out.as_deref()])?;
+    if let Some(out) = &a.out
+        && !out.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"))
+    {
+        bail!("--out {}: give a .csv file", out.display());
+    }
+    if let Some(p) = &a.plot
+        && p.extension().is_some()
+    {
+        check_targets([Some(p.as_path())])?;
+    }
+    let tracking = tracking(a)?;
+    let moments = match a.moments.as_str() {
+        "plates" => Moments::Plates,
+        "kinematic" => Moments::Kinematic,
+        other => bail!("--moments '{other}': choose plates or kinematic"),
+    };
+    if !(a.tol.is_finite() && (1e-14..=1e-2).contains(&a.tol)) {
+        bail!("--tol {} is outside its valid range [1e-14, 1e-2]", ambler::io::shortest(a.tol));
+    }
+    let (mut body, body_name) = load_body(a.body.as_deref())?;
+    if let Some(g) = a.gravity {
+        body.gravity = g;
+        body.check()?;
+    }
+    let c3d = C3d::read(&a.file)?;
+    let motion = trial_motion(&c3d, &default_settings(None))?;
+    let mut model = NineSegment::new(&body)?;
+    let inverse = whole_body_inverse(&mut model, &motion)?;
+    let settings =
+        SimulationSettings { moments, stride: a.stride, tol: a.tol, ..SimulationSettings::new(tracking) };
+    let sim = simulate(&model, &motion, &inverse, &settings)?;
+    if a.json {
+        outln!("{}", serde_json::to_string_pretty(&json(&sim, &c3d.path, &body_name, body.gravity))?);
+    } else {
+        summary(&sim, &c3d.path, &body_name, body.gravity);
+    }
+    if let Some(out) = &a.out {
+        write_atomic(out, csv(&sim).as_bytes())?;
+        if !a.json {
+            outln!("results: {} ({} frames)", out.display(), sim.samples.len());
+        }
+    }
+    if let Some(p) = &a.plot {
+        let wrote = write_figures(p, &figures(&sim, body.mass_kg * body.gravity))?;
+        if !a.json {
+            for w in wrote {
+                outln!("wrote {}", w.display());
+            }
+        }
+    }
+    Ok(())
+}
+
+fn tracking_line(t: &Tracking) -> String {
+    match t {
+        Tracking::None => "none (open loop)".into(),
+        Tracking::Pd { kp, kd } => format!("PD on hip, knee and ankle, kp {kp} N m/rad, kd {kd} N m s/rad"),
+    }
+}
+
+fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) {
+    let s = &sim.settings;
+    outln!(
+        "{path}: gait cycle {} from the right foot strike at {:.3} s to {:.3} s ({:.3} s)",
+        s.stride,
+        sim.start,
+        sim.end,
+        sim.end - sim.start
+    );
+    outln!("body: {body_name}, g {gravity} m/s^2, toes locked (no toe marker)");
+    let moments = match s.moments {
+        Moments::Plates => "inverse dynamics with the plates",
+        Moments::Kinematic => "inverse dynamics from kinematics alone",
+    };
+    outln!("moments: {moments}, linear between frames; the trial's phases ({} changes)", sim.phase_changes);
+    outln!("tracking: {}", tracking_line(&s.tracking));
+    outln!(
+        "dop853 at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
+        ambler::io::shortest(s.tol),
+        sim.stats.accepted,
+        sim.stats.rejected,
+        sim.stats.rhs_evals
+    );
+    let last = sim.samples.last().map_or(sim.start, |x| x.time);
+    match &sim.stopped {
+        None => outln!("simulated the whole gait cycle ({} frames)", sim.samples.len()),
+        Some(why) => outln!("stopped at {last:.3} s ({:.0} % of the cycle): {why}", sim.percent(last)),
+    }
+    let limit = s.departure.to_degrees();
+    match &sim.departure {
+        Some(d) => outln!(
+            "left the measured motion by {limit} deg: {} at {:.3} s ({:.1} % of the cycle)",
+            d.joint,
+            d.time,
+            d.percent
+        ),
+        None => outln!("every joint stayed within {limit} deg of the measured angle"),
+    }
+    let (rms, hat) = sim.rms_errors();
+    outln!("joint angle error, simulated - measured, RMS [deg]:");
+    outln!("  {:<8}{:>10}{:>10}", "joint", "left", "right");
+    for (j, name) in ["hip", "knee", "ankle"].iter().enumerate() {
+        outln!("  {:<8}{:>10.3}{:>10.3}", name, rms[j].to_degrees(), rms[3 + j].to_degrees());
+    }
+    outln!("  HAT tilt {:.3} deg", hat.to_degrees());
+    if !matches!(s.tracking, Tracking::None) {
+        outln!(
+            "feedback share of the joint moments (RMS feedback / RMS total): {:.1} %",
+            100.0 * sim.feedback_share()
+        );
+    }
+    match sim.unphysical_contacts() {
+        (None, _) => {
+            outln!("contacts physical at every frame (normal forces positive, inside the friction cone)")
+        }
+        (Some(first), n) => outln!(
+            "contacts not physical at {n} of {} frames, first at {:.3} s ({})",
+            sim.samples.len(),
+            first.time,
+            first.phase.label()
+        ),
+    }
+}
+
+fn json(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> serde_json::Value {
+    let (rms, hat) = sim.rms_errors();
+    let rms: serde_json::Map<String, serde_json::Value> =
+        DRIVEN_NAMES.iter().zip(rms).map(|(n, r)| (n.to_string(), r.to_degrees().into())).collect();
+    let (first_bad, bad) = sim.unphysical_contacts();
+    serde_json::json!({
+        "trial": path,
+        "body": body_name,
+        "gravity": gravity,
+        "stride": sim.settings.stride,
+        "start_s": sim.start,
+        "end_s": sim.end,
+        "tracking": sim.settings.tracking.label(),
+        "moments": match sim.settings.moments { Moments::Plates => "plates", Moments::Kinematic => "kinematic" },
+        "tolerance": sim.settings.tol,
+        "frames": sim.samples.len(),
+        "stopped": sim.stopped,
+        "departure": sim.departure.as_ref().map(|d| serde_json::json!({
+            "joint": d.joint, "time_s": d.time, "percent": d.percent,
+            "threshold_deg": sim.settings.departure.to_degrees(),
+        })),
+        "rms_error_deg": rms,
+        "rms_hat_error_deg": hat.to_degrees(),
+        "feedback_share": sim.feedback_share(),
+        "unphysical_contact_frames": bad,
+        "first_unphysical_contact_s": first_bad.map(|s| s.time),
+        "steps": sim.stats.accepted,
+        "rejected": sim.stats.rejected,
+        "rhs_evals": sim.stats.rhs_evals,
+    })
+}
+
+fn csv(sim: &Simulation) -> String {
+    let names = ambler::human::body::COORDINATES;
+    let mut head = vec!["time_s".to_string(), "percent".into(), "phase".into()];
+    head.extend(names.iter().map(|n| format!("{n}_sim")));
+    head.extend(names.iter().map(|n| format!("{n}_measured")));
+    head.extend(DRIVEN_NAMES.iter().map(|n| format!("{n}_moment_Nm")));
+    head.extend(DRIVEN_NAMES.iter().map(|n| format!("{n}_moment_inverse_Nm")));
+    for side in ["left", "right"] {
+        for c in ["Fx_N", "Fy_N", "cop_m"] {
+            head.push(format!("{side}_{c}"));
+        }
+    }
+    let mut t = head.join(",");
+    t.push('\n');
+    let f = |v: f64| if v.is_finite() { ambler::io::shortest(v) } else { "nan".into() };
+    for s in &sim.samples {
+        let mut row = vec![f(s.time), f(sim.percent(s.time)), s.phase.label()];
+        row.extend(s.q.iter().chain(&s.q_measured).map(|v| f(*v)));
+        row.extend(DRIVEN.iter().map(|k| f(s.u[*k])));
+        row.extend(DRIVEN.iter().map(|k| f(s.u_inverse[*k])));
+        for l in &s.loads {
+            row.extend([l.force[0], l.force[1], l.cop].map(f));
+        }
+        t.push_str(&row.join(","));
+        t.push('\n');
+    }
+    t
+}
+
+fn figures(sim: &Simulation, weight: f64) -> Vec<(String, Figure)> {
+    let series = |f: &dyn Fn(&ambler::human::simulate::SimSample) -> f64| {
+        sim.samples.iter().map(|s| (sim.percent(s.time), f(s))).collect::<Vec<_>>()
+    };
+    let mut angles = Figure::new(
+        "Joint angles, simulated (solid) and measured (dashed)",
+        "% gait cycle",
+        "angle [deg] (model coordinates)",
+    );
+    for (k, name) in DRIVEN_NAMES.iter().enumerate() {
+        let j = 3 + DRIVEN[k];
+        angles = angles.line(*name, series(&|s| s.q[j].to_degrees()), k).dashed(
+            format!("{name} measured"),
+            series(&|s| s.q_measured[j].to_degrees()),
+            k,
+        );
+    }
+    let mut grf = Figure::new("Vertical ground force, simulated", "% gait cycle", "force [body weights]");
+    for (side, name) in ["left foot", "right foot"].iter().enumerate() {
+        grf = grf.line(*name, series(&|s| s.loads[side].force[1] / weight), side);
+    }
+    vec![("joint-angles".into(), angles), ("vertical-grf".into(), grf)]
+}
