@@ -19,6 +19,7 @@ mod gait_output;
 mod gait_report;
 mod grid;
 mod human;
+mod human_simulate;
 mod metastable;
 mod models;
 mod passage;
@@ -62,7 +63,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Design(a) => design::run(&a),
         Command::Gait(a) => gait::run(&a),
         Command::Human(a) => human::run(&a),
-        Command::SevenLink(a) => seven_link::run(&a),
         Command::Render(a) => render::run(&a),
         Command::Track(a) => track::run(&a),
         Command::Export(a) => export::run(&a),
