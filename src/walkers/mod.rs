@@ -5,6 +5,7 @@ mod compass_pushoff;
 mod expr;
 mod files;
 mod geometry;
+pub mod mcgeer3d;
 mod mech_walker;
 mod params;
 mod reaction;
@@ -19,6 +20,7 @@ pub use compass::CompassGait;
 pub use expr::eval as eval_expression;
 pub use files::{FILE_MODELS, file_model_info, load_file};
 pub use geometry::slope_to_world;
+pub use mcgeer3d::McGeer3d;
 pub use mech_walker::MechWalker;
 pub use params::{ParamKind, ParamSpec, Params};
 pub use reaction::{ground_reaction, slope_components};
@@ -77,6 +79,13 @@ pub const MODELS: &[ModelInfo] = &[
         units: "SI",
         specs: slip_run::SPECS,
     },
+    ModelInfo {
+        name: "mcgeer-3d",
+        title: "McGeer's 3-D biped: straight legs on a hip axle of width w_hip, free to yaw, roll and pitch",
+        source: "McGeer 1991, 'Passive dynamic biped catalogue', Sec. 3, Fig. 12",
+        units: "scaled by leg length l, gravity g and total mass M",
+        specs: mcgeer3d::SPECS,
+    },
 ];
 
 /// The model called `name`, or an error that lists the known ones.
@@ -103,6 +112,7 @@ pub enum AnyWalker {
     Simplest(SimplestWalker),
     Compass(CompassGait),
     SlipRun(SlipRunner),
+    McGeer3d(McGeer3d),
     /// Walkers from files, by state dimension.
     Mech4(MechWalker<4>),
     Mech6(MechWalker<6>),
@@ -130,6 +140,7 @@ pub fn build_with(info: &'static ModelInfo, params: Params) -> Result<AnyWalker>
         "rimless" => AnyWalker::Rimless(RimlessWheel::new(params)?),
         "simplest" => AnyWalker::Simplest(SimplestWalker::new(params)?),
         "slip-run" => AnyWalker::SlipRun(SlipRunner::new(params)?),
+        "mcgeer-3d" => AnyWalker::McGeer3d(McGeer3d::new(params)?),
         _ => AnyWalker::Compass(CompassGait::new(info.name, params)?),
     })
 }
@@ -143,6 +154,7 @@ macro_rules! with_walker {
             $crate::walkers::AnyWalker::Simplest($w) => $body,
             $crate::walkers::AnyWalker::Compass($w) => $body,
             $crate::walkers::AnyWalker::SlipRun($w) => $body,
+            $crate::walkers::AnyWalker::McGeer3d($w) => $body,
             $crate::walkers::AnyWalker::Mech4($w) => $body,
             $crate::walkers::AnyWalker::Mech6($w) => $body,
             $crate::walkers::AnyWalker::Mech8($w) => $body,

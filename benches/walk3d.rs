@@ -1,0 +1,27 @@
+//! Speed of McGeer's 3-D biped (`mcgeer-3d`): one stride at tolerance 1e-10 (goal 50 us) and
+//! the stride with its exact Jacobian (goal 3 strides), from its gait at w_hip = 0.05.
+
+use ambler::gait::{NewtonOptions, StrideMap, fixed_point};
+use ambler::num::Options;
+use ambler::walkers::{McGeer3d, Walker};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn stride(c: &mut Criterion) {
+    let w = McGeer3d::with(&[("w_hip", 0.05)]).unwrap();
+    let opts = Options { rtol: 1e-10, atol: 1e-10, ..Options::default() };
+    let mut map = StrideMap::new(&w, opts);
+    let fp = w
+        .gait_seeds()
+        .iter()
+        .find_map(|s| fixed_point(&mut map, s, &NewtonOptions::default()).ok())
+        .expect("a gait at w_hip = 0.05");
+    let x0 = fp.state;
+    c.bench_function("mcgeer-3d stride (dop853, tol 1e-10)", |b| b.iter(|| map.stride(black_box(&x0)).unwrap()));
+    c.bench_function("mcgeer-3d stride with exact Jacobian", |b| {
+        b.iter(|| map.stride_with_jacobian(black_box(&x0)).unwrap())
+    });
+}
+
+criterion_group!(benches, stride);
+criterion_main!(benches);
