@@ -17,7 +17,9 @@ fn stride(c: &mut Criterion) {
         .find_map(|s| fixed_point(&mut map, s, &NewtonOptions::default()).ok())
         .expect("a gait at w_hip = 0.05");
     let x0 = fp.state;
-    c.bench_function("mcgeer-3d stride (dop853, tol 1e-10)", |b| b.iter(|| map.stride(black_box(&x0)).unwrap()));
+    c.bench_function("mcgeer-3d stride (dop853, tol 1e-10)", |b| {
+        b.iter(|| map.stride(black_box(&x0)).unwrap())
+    });
     c.bench_function("mcgeer-3d stride with exact Jacobian", |b| {
         b.iter(|| map.stride_with_jacobian(black_box(&x0)).unwrap())
     });

@@ -34,7 +34,12 @@ fn lateral_start(w: &McGeer3d) -> [f64; 8] {
 fn step(w: &McGeer3d, x: &[f64; 8]) -> ([f64; 8], [f64; 8], f64) {
     let o = stride_options(Options { rtol: 1e-12, atol: 1e-12, ..Options::default() }, w.step_time_limit());
     let mut integ = Integrator::new(o, 8);
-    let r = run_step(w, &mut integ, x, &StepOptions { time_limit: w.step_time_limit(), sample_dt: None, sensitivities: false });
+    let r = run_step(
+        w,
+        &mut integ,
+        x,
+        &StepOptions { time_limit: w.step_time_limit(), sample_dt: None, sensitivities: false },
+    );
     match r.end {
         StepEnd::HeelStrike { pre, post, time, .. } => (pre, post, time),
         e => panic!("no heel strike: {e:?}"),

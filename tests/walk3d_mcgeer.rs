@@ -26,7 +26,10 @@ fn eq11_spiral_at_zero_hip_width() {
     let estimate = (w.roll_sigma() * g.period).exp();
     let spiral = g.modes[0].value;
     assert!(spiral.im == 0.0 && spiral.re < 0.0, "{spiral}");
-    assert!((spiral.re.abs() / estimate - 1.0).abs() < 0.1, "spiral {spiral} against exp(sigma tau0) = {estimate}");
+    assert!(
+        (spiral.re.abs() / estimate - 1.0).abs() < 0.1,
+        "spiral {spiral} against exp(sigma tau0) = {estimate}"
+    );
 }
 
 /// Eq. 14 against the computed start-of-step yaw at w_hip = 0.05: "this formula suggests

@@ -29,7 +29,7 @@
 //! "slightly aft of the leg axis", Sec. 3) and the lateral offset `dz = 0`. The slope is
 //! Fig. 5's, 3.2 %. With these choices the gait on that slope is shorter than McGeer's
 //! (`theta_C = -0.198` at `w_hip = 0`, against his `-0.3`) and pinches off at a fold near
-//! `w_hip = 0.11` (docs/walking-3d.md), so the default hip width is 0.05 rather than Fig. 5's
+//! `w_hip = 0.114` (docs/walking-3d.md), so the default hip width is 0.05 rather than Fig. 5's
 //! 0.15.
 
 mod tree;
@@ -55,10 +55,28 @@ const fn length(name: &'static str, default: f64, min: f64, max: f64, d: &'stati
 /// McGeer (1991), Sec. 3, eq. 9 and Fig. 5; the chosen values in the module doc.
 pub const SPECS: &[ParamSpec] = &[
     length("w_hip", 0.05, 0.0, 1.0, "hip width: the lateral distance between the legs"),
-    real("m_leg", 0.4, 0.0, 0.5, "mass of each leg (total mass 2 m_leg + m_T = 1); the hip mass is 1 - 2 m_leg"),
+    real(
+        "m_leg",
+        0.4,
+        0.0,
+        0.5,
+        "mass of each leg (total mass 2 m_leg + m_T = 1); the hip mass is 1 - 2 m_leg",
+    ),
     length("c", 0.6, 0.0, 1.0, "axial position of the leg's mass centre from the foot"),
-    length("dy", -0.02, -0.5, 0.5, "fore/aft offset of the leg's mass centre from its axis, positive forward"),
-    length("dz", 0.0, -0.5, 0.5, "lateral offset of the leg's mass centre from its axis, positive towards the other leg"),
+    length(
+        "dy",
+        -0.02,
+        -0.5,
+        0.5,
+        "fore/aft offset of the leg's mass centre from its axis, positive forward",
+    ),
+    length(
+        "dz",
+        0.0,
+        -0.5,
+        0.5,
+        "lateral offset of the leg's mass centre from its axis, positive towards the other leg",
+    ),
     length("r_gyr_x", 0.05, 0.0, 1.0, "leg's radius of gyration about its own axis (yaw)"),
     length("r_gyr_y", 0.3, 0.0, 1.0, "leg's radius of gyration about its fore/aft axis (roll)"),
     length("r_gyr_z", 0.3, 0.0, 1.0, "leg's radius of gyration about the hip axle (pitch)"),
@@ -99,7 +117,8 @@ pub struct McGeer3d {
 }
 
 /// State names, McGeer's (Sec. 3 and Table 2) with the swing pitch.
-pub const STATE_NAMES: [&str; 8] = ["theta_C", "phi", "psi", "theta_F", "omega_x", "omega_y", "Omega_C", "Omega_F"];
+pub const STATE_NAMES: [&str; 8] =
+    ["theta_C", "phi", "psi", "theta_F", "omega_x", "omega_y", "Omega_C", "Omega_F"];
 
 impl McGeer3d {
     pub fn new(params: Params) -> Result<Self> {
@@ -116,7 +135,8 @@ impl McGeer3d {
             r_gyr_z: params.get("r_gyr_z"),
             slope: params.get("slope"),
         };
-        let tree_error = |e: crate::mech::multibody::TreeError| AmblerError::Inconsistent { message: e.to_string() };
+        let tree_error =
+            |e: crate::mech::multibody::TreeError| AmblerError::Inconsistent { message: e.to_string() };
         let stance_tree = build_tree(&geometry, false).map_err(tree_error)?;
         let impact_tree = build_tree(&geometry, true).map_err(tree_error)?;
         Ok(McGeer3d { params, geometry, stance_tree, impact_tree })
@@ -275,13 +295,16 @@ impl Walker<8> for McGeer3d {
     fn step_length(&self, pre: &[f64; 8]) -> f64 {
         self.swing_foot(pre)[0]
     }
-    /// Sagittal starts (yaw and roll zero) at the scale of the gaits on the slope, McGeer's
+    /// Sagittal starts (yaw and roll zero) at the scale of the gaits on the slope (the compass
+    /// gait's starts and a longer, slower one), McGeer's
     /// starting point for narrow hips (Sec. 3); with hip width, the same with the yaw of eq. 14
     /// for a step of period 2.9 (the 2-D gait's).
     fn gait_seeds(&self) -> Vec<[f64; 8]> {
         let s = (self.geometry.slope.abs() / 0.032).cbrt().max(0.05);
         let mut seeds = Vec::new();
-        for (alpha, k1, k2) in [(0.12, 1.2, -0.2), (0.3, 1.1, 0.2), (0.3, 1.3, 0.9)] {
+        for (alpha, k1, k2) in
+            [(0.12, 1.2, -0.2), (0.271, 1.29, 0.44), (0.257, 1.50, 0.886), (0.257, 1.35, 1.1)]
+        {
             let a = alpha * s;
             let mut x = [-a, 0.0, 0.0, 0.0, 0.0, 0.0, k1 * a, k2 * a];
             x[3] = self.swing_pitch_on_slope(&x);
@@ -300,11 +323,11 @@ impl Walker<8> for McGeer3d {
     fn mass_points<D: Real>(&self, x: &[D; 8]) -> Vec<(f64, [D; 2])> {
         let g = &self.geometry;
         let r_c = tree::stance_rotation(x[2], x[1], x[0]);
-        let r_f = crate::mech::multibody::spatial::mat_mul(
-            &r_c,
-            &tree::rotation([0.0, 0.0, -1.0], x[3] - x[0]),
-        );
-        let at = |r: &[[D; 3]; 3], p: [f64; 3]| -> [D; 3] { crate::mech::multibody::spatial::mul(r, crate::mech::multibody::spatial::lift(p)) };
+        let r_f =
+            crate::mech::multibody::spatial::mat_mul(&r_c, &tree::rotation([0.0, 0.0, -1.0], x[3] - x[0]));
+        let at = |r: &[[D; 3]; 3], p: [f64; 3]| -> [D; 3] {
+            crate::mech::multibody::spatial::mul(r, crate::mech::multibody::spatial::lift(p))
+        };
         let stance = at(&r_c, [g.dy, g.c, g.dz]);
         let hip = at(&r_c, [0.0, 1.0, 0.5 * g.w_hip]);
         let top = at(&r_c, [0.0, 1.0, g.w_hip]);
@@ -346,7 +369,7 @@ impl Walker<8> for McGeer3d {
 /// A multiplier named by where its eigenvector lies: `sagittal` when its yaw, roll and their
 /// rates vanish, `lateral` when its pitch parts do; a lateral multiplier outside the unit
 /// circle on the real axis is McGeer's spiral (`z` > 1 in magnitude, roll and yaw growing
-/// together), a zero one the section's constraint.
+/// together), one on the unit circle (to 1e-6) neutral, a zero one the section's constraint.
 fn mode_name(z: Complex<f64>, v: &[Complex<f64>]) -> String {
     if z.norm() < 1e-9 {
         return "section".into();
@@ -357,7 +380,13 @@ fn mode_name(z: Complex<f64>, v: &[Complex<f64>]) -> String {
     if lateral < 1e-6 * sagittal {
         "sagittal".into()
     } else if sagittal < 1e-6 * lateral {
-        if z.im == 0.0 && z.norm() > 1.0 { "spiral".into() } else { "lateral".into() }
+        if (z.norm() - 1.0).abs() < 1e-6 {
+            "neutral".into()
+        } else if z.im == 0.0 && z.norm() > 1.0 {
+            "spiral".into()
+        } else {
+            "lateral".into()
+        }
     } else {
         "coupled".into()
     }

@@ -17,12 +17,51 @@
 //! 0`), so the core's body accelerations give the rates' derivatives directly.
 
 use super::Geometry;
+use crate::mech::multibody::spatial::Inertia;
 use crate::mech::multibody::spatial::{M3, Transform, V3, mat_mul, mul, rotation_about_axis, transpose};
 use crate::mech::multibody::{
     Constraint, Contact, ContactRows, Data, Joint, JointKind, Model, TreeError, body_accelerations,
     forward_dynamics_crba, impulse_solve,
 };
 use crate::real::{Real, c};
+use std::any::{Any, TypeId};
+use std::cell::RefCell;
+
+thread_local! {
+    /// Workspaces reused across calls, one per tree (by address) and scalar type.
+    static WORKSPACES: RefCell<Vec<(usize, TypeId, Box<dyn Any>)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Workspaces kept per thread before the cache starts afresh.
+const MAX_WORKSPACES: usize = 16;
+
+/// Run `f` with a workspace for `model` and scalar `D`, reused from earlier calls on this
+/// thread when it has the model's shape; its body inertias are copied from `model` each time,
+/// so a workspace left by a dropped tree at the same address is never read stale.
+fn with_data<D: Real, R>(model: &Model, f: impl FnOnce(&mut Data<D>) -> R) -> R {
+    let key = (model as *const Model as usize, TypeId::of::<D>());
+    let mut entry = WORKSPACES.with(|w| {
+        let mut w = w.borrow_mut();
+        w.iter().position(|(a, t, _)| (*a, *t) == key).map(|i| w.swap_remove(i).2)
+    });
+    let fits = |d: &Data<D>| d.joint.len() == model.nb() && d.tau.len() == model.nv && d.lambda.len() >= 3;
+    let mut data = match entry.take().and_then(|b| b.downcast::<Data<D>>().ok()) {
+        Some(d) if fits(&d) => d,
+        _ => Box::new(Data::<D>::new(model)),
+    };
+    for (slot, body) in data.inertia.iter_mut().zip(&model.bodies) {
+        *slot = Inertia::lift(&body.inertia);
+    }
+    let out = f(&mut data);
+    WORKSPACES.with(|w| {
+        let mut w = w.borrow_mut();
+        if w.len() >= MAX_WORKSPACES {
+            w.clear();
+        }
+        w.push((key.0, key.1, data));
+    });
+    out
+}
 
 /// Bodies of the stance tree: yaw and roll frames (massless), the stance leg with the hip
 /// mass, the swing leg.
@@ -79,7 +118,11 @@ fn add3(a: &M3<f64>, b: &M3<f64>) -> M3<f64> {
 /// gyration about the leg axis (`r_gyr_x`), fore/aft (`r_gyr_y`) and the hip axle (`r_gyr_z`).
 fn leg_inertia(g: &Geometry) -> M3<f64> {
     let m = g.m_leg;
-    [[m * g.r_gyr_y * g.r_gyr_y, 0.0, 0.0], [0.0, m * g.r_gyr_x * g.r_gyr_x, 0.0], [0.0, 0.0, m * g.r_gyr_z * g.r_gyr_z]]
+    [
+        [m * g.r_gyr_y * g.r_gyr_y, 0.0, 0.0],
+        [0.0, m * g.r_gyr_x * g.r_gyr_x, 0.0],
+        [0.0, 0.0, m * g.r_gyr_z * g.r_gyr_z],
+    ]
 }
 
 fn revolute(axis: [f64; 3], at: V3<f64>) -> Joint {
@@ -93,10 +136,8 @@ fn stance_body(g: &Geometry) -> (f64, V3<f64>, M3<f64>) {
     let m = g.m_leg + g.m_t;
     let com: V3<f64> = std::array::from_fn(|k| (g.m_leg * leg[k] + g.m_t * hip[k]) / m);
     let rel = |p: V3<f64>| -> V3<f64> { std::array::from_fn(|k| p[k] - com[k]) };
-    let inertia = add3(
-        &add3(&leg_inertia(g), &inertia_about(g.m_leg, rel(leg))),
-        &inertia_about(g.m_t, rel(hip)),
-    );
+    let inertia =
+        add3(&add3(&leg_inertia(g), &inertia_about(g.m_leg, rel(leg))), &inertia_about(g.m_t, rel(hip)));
     (m, com, inertia)
 }
 
@@ -120,7 +161,8 @@ pub fn build_tree(g: &Geometry, floating: bool) -> Result<Model, TreeError> {
     let yaw = model.add_body(parent, revolute([0.0, 1.0, 0.0], [0.0; 3]), "yaw", 0.0, [0.0; 3], zero)?;
     let roll = model.add_body(Some(yaw), revolute([1.0, 0.0, 0.0], [0.0; 3]), "roll", 0.0, [0.0; 3], zero)?;
     let (m, com, inertia) = stance_body(g);
-    let stance = model.add_body(Some(roll), revolute([0.0, 0.0, -1.0], [0.0; 3]), "stance leg", m, com, inertia)?;
+    let stance =
+        model.add_body(Some(roll), revolute([0.0, 0.0, -1.0], [0.0; 3]), "stance leg", m, com, inertia)?;
     let swing_com = [g.dy, g.c - 1.0, -g.dz];
     let swing = model.add_body(
         Some(stance),
@@ -154,18 +196,19 @@ pub fn tree_coordinates<D: Real>(x: &[D; 8]) -> ([D; 4], [D; 4]) {
 /// both legs; NaN where the mass matrix is singular (roll at 90 degrees).
 pub fn field<D: Real>(model: &Model, x: &[D; 8]) -> [D; 8] {
     let (q, v) = tree_coordinates(x);
-    let mut data = Data::<D>::new(model);
-    let zero = [D::zero(); 4];
-    let qdd: [D; 4] = match forward_dynamics_crba(model, &mut data, &q, &v, &zero) {
-        Ok(a) => std::array::from_fn(|k| a[k]),
-        Err(_) => return [c(f64::NAN); 8],
-    };
-    if body_accelerations(model, &mut data, &qdd).is_err() {
-        return [c(f64::NAN); 8];
-    }
-    let a = data.acc[STANCE_LEG].ang;
-    let a_f = data.acc[SWING_LEG].ang;
-    [v[2], v[1], v[0], v[2] + v[3], a[1], a[0], -a[2], -a_f[2]]
+    with_data::<D, _>(model, |data| {
+        let zero = [D::zero(); 4];
+        let qdd: [D; 4] = match forward_dynamics_crba(model, data, &q, &v, &zero) {
+            Ok(a) => std::array::from_fn(|k| a[k]),
+            Err(_) => return [c(f64::NAN); 8],
+        };
+        if body_accelerations(model, data, &qdd).is_err() {
+            return [c(f64::NAN); 8];
+        }
+        let a = data.acc[STANCE_LEG].ang;
+        let a_f = data.acc[SWING_LEG].ang;
+        [v[2], v[1], v[0], v[2] + v[3], a[1], a[0], -a[2], -a_f[2]]
+    })
 }
 
 /// The swing foot's position in the slope frame (stance foot at the origin).
@@ -193,10 +236,12 @@ pub fn heel_strike<D: Real>(impact: &Model, x: &[D; 8]) -> [D; 8] {
     let zero = D::zero();
     let q7 = [zero, zero, zero, q[0], q[1], q[2], q[3]];
     let v7 = [zero, zero, zero, v[0], v[1], v[2], v[3]];
-    let mut data = Data::<D>::new(impact);
-    let vp: [D; 7] = match impulse_solve(impact, &mut data, &q7, &v7, &[Constraint::Contact(0)], None) {
-        Ok((vp, _)) => std::array::from_fn(|k| vp[k]),
-        Err(_) => return [c(f64::NAN); 8],
+    let solved = with_data::<D, _>(impact, |data| {
+        impulse_solve(impact, data, &q7, &v7, &[Constraint::Contact(0)], None)
+            .map(|(vp, _)| -> [D; 7] { std::array::from_fn(|k| vp[k]) })
+    });
+    let Ok(vp) = solved else {
+        return [c(f64::NAN); 8];
     };
     post_impact(x, [vp[3], vp[4], vp[5]], vp[6])
 }
