@@ -27,9 +27,12 @@ use crate::real::{Real, c};
 use std::any::{Any, TypeId};
 use std::cell::RefCell;
 
+/// A cached workspace: the tree's address, the scalar type, the `Data`.
+type Workspace = (usize, TypeId, Box<dyn Any>);
+
 thread_local! {
     /// Workspaces reused across calls, one per tree (by address) and scalar type.
-    static WORKSPACES: RefCell<Vec<(usize, TypeId, Box<dyn Any>)>> = const { RefCell::new(Vec::new()) };
+    static WORKSPACES: RefCell<Vec<Workspace>> = const { RefCell::new(Vec::new()) };
 }
 
 /// Workspaces kept per thread before the cache starts afresh.
