@@ -7,12 +7,8 @@ use crate::walkers::{Walker, ground_reaction, slope_components};
 /// Indices of the coordinates (the variables in the unit of the first, `rad` for the walkers'
 /// angles, `m` for a runner's positions) and of their rates (`NAME_dot`), if any.
 fn angle_pairs<const N: usize, W: Walker<N>>(w: &W) -> Vec<(usize, Option<usize>)> {
-    let names = w.state_names();
     let units = w.state_units();
-    (0..N)
-        .filter(|&i| units[i] == units[0])
-        .map(|i| (i, names.iter().position(|n| *n == format!("{}_dot", names[i]))))
-        .collect()
+    (0..N).filter(|&i| units[i] == units[0]).map(|i| (i, w.rate_of(i))).collect()
 }
 
 /// The heel strikes and the impacts inside the steps (knee strikes) as vertical lines, each

@@ -39,6 +39,12 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     fn state_names(&self) -> [&'static str; N];
     /// Unit of each state variable.
     fn state_units(&self) -> [&'static str; N];
+    /// The state variable that is the rate of variable `i`, for phase portraits: by default
+    /// the one named `{name}_dot`.
+    fn rate_of(&self, i: usize) -> Option<usize> {
+        let names = self.state_names();
+        names.iter().position(|n| *n == format!("{}_dot", names[i]))
+    }
     /// What the state's angles are measured from and which way is positive, for `ambler show`.
     fn sign_convention(&self) -> &'static str {
         ""

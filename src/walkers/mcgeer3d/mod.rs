@@ -271,6 +271,14 @@ impl Walker<8> for McGeer3d {
     fn state_names(&self) -> [&'static str; 8] {
         STATE_NAMES
     }
+    /// McGeer's pitch rates: Omega_C of the stance leg, Omega_F between the legs.
+    fn rate_of(&self, i: usize) -> Option<usize> {
+        match i {
+            0 => Some(6),
+            3 => Some(7),
+            _ => None,
+        }
+    }
     fn state_units(&self) -> [&'static str; 8] {
         ["rad", "rad", "rad", "rad", "1/sqrt(l/g)", "1/sqrt(l/g)", "1/sqrt(l/g)", "1/sqrt(l/g)"]
     }
