@@ -19,35 +19,26 @@ fn bench(c: &mut Criterion) {
     let constraints = vec![Constraint::parse("max-multiplier<0.9").unwrap()];
     let mut g = c.benchmark_group("design");
     g.sample_size(10);
+    // The evaluator of the ballasting problem with a budget of `designs`.
+    let evaluator = |designs: usize| {
+        Evaluator::new(
+            &w,
+            vars.clone(),
+            objectives.clone(),
+            constraints.clone(),
+            options,
+            start.clone(),
+            designs,
+            &Quiet,
+        )
+        .unwrap()
+    };
     g.bench_function("mcgeer-kneed: one design (gait, multipliers, knee margin)", |b| {
-        b.iter(|| {
-            let ev = Evaluator::new(
-                &w,
-                vars.clone(),
-                objectives.clone(),
-                constraints.clone(),
-                options,
-                start.clone(),
-                1,
-                &Quiet,
-            )
-            .unwrap();
-            ev.evaluate(&[0.05, 0.05]).feasible
-        })
+        b.iter(|| evaluator(1).evaluate(&[0.05, 0.05]).feasible)
     });
     g.bench_function("mcgeer-kneed: ballasting search, 150 designs", |b| {
         b.iter(|| {
-            let ev = Evaluator::new(
-                &w,
-                vars.clone(),
-                objectives.clone(),
-                constraints.clone(),
-                options,
-                start.clone(),
-                150,
-                &Quiet,
-            )
-            .unwrap();
+            let ev = evaluator(150);
             let cost = |e: &ambler::design::Evaluation| ev.cost(e, 0);
             nelder_mead(&ev, &cost, &ev.start(), 150).unwrap();
             ev.count()
