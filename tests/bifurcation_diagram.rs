@@ -61,3 +61,31 @@ fn cycle_period_finds_the_smallest_period() {
     let drift: Vec<[f64; 1]> = (0..8).map(|i| [i as f64 * 1e-3]).collect();
     assert_eq!(cycle_period(&drift, 4), None);
 }
+
+/// A walker without angles draws the state variables that vary, labelled at its own section:
+/// on slip-walk's mid-stance section the horizontal position and the distance walked are 0.
+#[test]
+fn spring_mass_walker_draws_its_varying_states_at_mid_stance() {
+    let w = ambler::walkers::build("slip-walk", &[]).unwrap();
+    let ambler::walkers::AnyWalker::SlipWalk(w) = w else { panic!("slip-walk builds a SlipWalker") };
+    let g = find_gaits(&w, Options::default());
+    let start =
+        g.gaits.iter().find(|g| g.stable).expect("slip-walk's default gait is stable").fixed_point.state;
+    let alpha = w.params().get("alpha");
+    let opts = DiagramOptions {
+        param: "alpha".into(),
+        values: vec![alpha, alpha + 0.002],
+        transient: 20,
+        keep: 4,
+        integrator: Options::default(),
+    };
+    let cols = bifurcation_diagram(&w, &start, &opts).unwrap();
+    let figs = ambler::plots::diagram_figures(&w, "alpha", &cols);
+    let names: Vec<&str> = figs.iter().map(|(n, _)| n.as_str()).collect();
+    assert!(!names.is_empty() && !names.contains(&"diagram-x") && !names.contains(&"diagram-s"), "{names:?}");
+    assert!(names.contains(&"diagram-y"), "{names:?}");
+    for (_, f) in &figs {
+        assert!(f.y_label.ends_with("just after mid-stance"), "{}", f.y_label);
+        assert_eq!(f.x_label, "alpha [rad]");
+    }
+}

@@ -13,8 +13,8 @@ use ambler::gait::{StrideMap, collision_loss};
 use ambler::hybrid::{simulate as walk, switch_loss};
 use ambler::num::Options;
 use ambler::plots::{
-    angles_figure, basin_map, continuation_figure, diagram_figure, eigenvalue_figure, multiplier_figure,
-    phase_figure, timeline, walker_animation,
+    angles_figure, basin_map, diagram_figures, eigenvalue_figure, phase_figure, sweep_figures, timeline,
+    walker_animation,
 };
 use ambler::walkers::Walker as W;
 use ambler::with_walker;
@@ -331,13 +331,13 @@ fn simulate_of<'py, const N: usize, M: W<N> + Sync>(
 // ---------------------------------------------------------------- sweep, bifurcation
 
 /// The parameter `param` of `w` and the values `from`, `to` checked against its range
-/// (`ambler sweep --param --from --to`); the axis label with its unit.
+/// (`ambler sweep --param --from --to`).
 fn parse_range<const N: usize, M: W<N>>(
     w: &M,
     param: &str,
     (from, to): (&str, &str),
     log: bool,
-) -> PyResult<(f64, f64, String)> {
+) -> PyResult<(f64, f64)> {
     let Some(spec) = w.params().specs.iter().find(|s| s.name == param) else {
         let valid: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
         return Err(parameter(format!(
@@ -354,12 +354,7 @@ fn parse_range<const N: usize, M: W<N>>(
     if log && (a <= 0.0 || b <= 0.0) {
         return Err(parameter(format!("log needs positive values; got from {a} to {b} for '{param}'")));
     }
-    let label = if spec.unit.is_empty() || spec.unit == "1" {
-        param.to_string()
-    } else {
-        format!("{param} [{}]", spec.unit)
-    };
-    Ok((a, b, label))
+    Ok((a, b))
 }
 
 pub fn sweep<'py>(
@@ -388,7 +383,7 @@ fn sweep_of<'py, const N: usize, M: W<N> + Sync>(
     max_period: usize,
     figures: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (from, to, label) = parse_range(w, param, range, log)?;
+    let (from, to) = parse_range(w, param, range, log)?;
     let scale = if log { Scale::Log } else { Scale::Linear };
     let mut opts = ContinuationOptions::new(param, from, to, scale, options);
     opts.max_period = max_period;
@@ -396,19 +391,7 @@ fn sweep_of<'py, const N: usize, M: W<N> + Sync>(
         let c = continue_gaits(w, &opts);
         let figs = match (&c, figures) {
             (Ok(c), true) => {
-                let (names, units) = (w.state_names(), w.state_units());
-                let mut f: Vec<(String, String)> = (0..N)
-                    .filter(|&i| units[i] == "rad")
-                    .map(|i| {
-                        let state = format!("{} [{}]", names[i], units[i]);
-                        (
-                            format!("branches-{}", names[i]),
-                            continuation_figure(w.name(), &label, &state, i, log, c).to_svg(),
-                        )
-                    })
-                    .collect();
-                f.push(("multipliers".into(), multiplier_figure(w.name(), &label, log, c).to_svg()));
-                f
+                sweep_figures(w, param, log, c).into_iter().map(|(n, f)| (n, f.to_svg())).collect()
             }
             _ => Vec::new(),
         };
@@ -491,7 +474,7 @@ pub fn bifurcation<'py>(
         return Err(parameter(format!("transient {transient} is outside its valid range [0, 1000000]")));
     }
     with_walker!(&me.walker, w => {
-        let (from, to, label) = parse_range(w, param, range, log)?;
+        let (from, to) = parse_range(w, param, range, log)?;
         let w0 = w.with_param(param, from).map_err(from_ambler)?;
         let search = py.detach(|| find_gaits(&w0, me.options));
         let Some(gait) = search.gaits.iter().find(|g| g.stable).or(search.gaits.first()) else {
@@ -506,14 +489,7 @@ pub fn bifurcation<'py>(
             let cols = bifurcation_diagram(w, &gait.fixed_point.state, &opts);
             let figs: Vec<(String, String)> = match (&cols, figures) {
                 (Ok(cols), true) => {
-                    let (names, units) = (w.state_names(), w.state_units());
-                    (0..names.len())
-                        .filter(|&i| units[i] == "rad")
-                        .map(|i| {
-                            let state = format!("{} [{}]", names[i], units[i]);
-                            (format!("diagram-{}", names[i]), diagram_figure(w.name(), &label, &state, i, cols).to_svg())
-                        })
-                        .collect()
+                    diagram_figures(w, param, cols).into_iter().map(|(n, f)| (n, f.to_svg())).collect()
                 }
                 _ => Vec::new(),
             };
@@ -788,7 +764,7 @@ fn basin_dict<'py, const N: usize, M: W<N>>(
             .iter()
             .flat_map(|t| t.points.iter().map(move |p| (p[spec.x.index], p[spec.y.index], t.name.clone())))
             .collect();
-        let map = basin_map(w.name(), &spec.x, &spec.y, names, &attractors, cells, marks);
+        let map = basin_map(w.name(), &spec.x, &spec.y, names, w.section(), &attractors, cells, marks);
         out.set_item("svg", map.to_svg())?;
     }
     Ok(out)

@@ -6,8 +6,7 @@ use super::plot::write_figures;
 use super::sweep::{RangeArgs, parse_range};
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{DiagramColumn, DiagramOptions, bifurcation_diagram_with_progress, find_gaits};
-use ambler::plots::diagram_figure;
-use ambler::viz::Figure;
+use ambler::plots::diagram_figures;
 use ambler::walkers::Walker;
 use ambler::with_walker;
 use anyhow::{Result, bail};
@@ -38,7 +37,8 @@ pub struct DiagramArgs {
     /// Write every kept state here: JSON if the name ends in `.json`, CSV otherwise.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Draw the diagram (the first angle against the parameter): a .svg/.png file or a folder.
+    /// Draw the diagram (each angle of the state against the parameter; a walker without angles,
+    /// each state variable that varies): a .svg/.png file or a folder.
     #[arg(long)]
     pub plot: Option<PathBuf>,
 }
@@ -99,23 +99,7 @@ pub fn run(a: &DiagramArgs) -> Result<()> {
             write_atomic(path, text.as_bytes())?;
         }
         let written = match &a.plot {
-            Some(target) => {
-                let unit = w.params().specs.iter().find(|s| s.name == a.range.param).map_or("", |s| s.unit);
-                let label = if unit.is_empty() || unit == "1" {
-                    a.range.param.clone()
-                } else {
-                    format!("{} [{unit}]", a.range.param)
-                };
-                let (names, units) = (w.state_names(), w.state_units());
-                let figs: Vec<(String, Figure)> = (0..names.len())
-                    .filter(|&i| units[i] == "rad")
-                    .map(|i| {
-                        let state = format!("{} [{}]", names[i], units[i]);
-                        (format!("diagram-{}", names[i]), diagram_figure(w.name(), &label, &state, i, &cols))
-                    })
-                    .collect();
-                write_figures(target, &figs)?
-            }
+            Some(target) => write_figures(target, &diagram_figures(w, &a.range.param, &cols))?,
             None => Vec::new(),
         };
         if a.json {

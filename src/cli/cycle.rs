@@ -199,12 +199,20 @@ fn print_gait<const N: usize, W: Walker<N>>(w: &W, g: &Gait<N>, solved: Option<(
     for (i, m) in g.modes.iter().enumerate() {
         outln!(
             "    {:>15} {:+.10}i   ({:.10}){}",
-            num(m.value.re),
+            num(without_round_off(m.value.re)),
             m.value.im,
             m.value.norm(),
             names.get(i).map(|n| format!("  {n}")).unwrap_or_default()
         );
     }
+}
+
+/// A multiplier's real part as printed: below 1e-12 in size it is round-off of a multiplier
+/// that is zero in exact arithmetic (the section's own direction, a state the reset forgets),
+/// and printed as 0 so that the digits do not change with the order of floating-point
+/// operations. `--json` keeps the computed value.
+fn without_round_off(v: f64) -> f64 {
+    if v.abs() < 1e-12 { 0.0 } else { v }
 }
 
 /// `cycle --fix NAME=VALUE --solve PARAM`: the gaits with a start-of-step variable held and a

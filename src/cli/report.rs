@@ -231,7 +231,7 @@ fn slope_sweep_section<const N: usize, W: Walker<N>>(w: &W, options: Options) ->
         .collect();
     let names = w.state_names();
     let state = format!("{} [{}]", names[0], w.state_units()[0]);
-    let fig = continuation_figure(w.name(), "slope [rad]", &state, 0, false, &cont);
+    let fig = continuation_figure(w.name(), "slope [rad]", &state, w.section(), 0, false, &cont);
     let mult = multiplier_figure(w.name(), "slope [rad]", false, &cont);
     let mut html = format!(
         "<p>Each gait followed in the slope from {from:.5} to {to:.5} rad by pseudo-arclength continuation \

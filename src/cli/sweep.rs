@@ -7,8 +7,7 @@ use super::{WalkerArgs, integrator_options};
 use ambler::gait::{
     Branch, Continuation, ContinuationOptions, PowerLaw, Scale, continue_gaits_with_progress, fit_power_law,
 };
-use ambler::plots::{continuation_figure, multiplier_figure};
-use ambler::viz::Figure;
+use ambler::plots::sweep_figures;
 use ambler::walkers::{ParamKind, Walker};
 use ambler::with_walker;
 use anyhow::{Result, bail};
@@ -32,8 +31,9 @@ pub struct SweepArgs {
     /// Write the JSON here.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Draw the branches (each angle against the parameter; stable solid, unstable dashed,
-    /// bifurcations marked) and the largest multiplier: a .svg/.png file or a folder.
+    /// Draw the branches (each angle against the parameter, or for a walker without angles each
+    /// state variable that varies; stable solid, unstable dashed, bifurcations marked) and the
+    /// largest multiplier: a .svg/.png file or a folder.
     #[arg(long)]
     pub plot: Option<PathBuf>,
     /// Hold a start-of-step variable, `NAME=VALUE`, and solve for the parameter `--solve` at
@@ -109,7 +109,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
             write_atomic(path, super::output::json_text(&out)?.as_bytes())?;
         }
         let written = match &a.plot {
-            Some(target) => write_figures(target, &sweep_figures(w, &a.range, &c))?,
+            Some(target) => write_figures(target, &sweep_figures(w, &a.range.param, a.range.log, &c))?,
             None => Vec::new(),
         };
         if a.json {
@@ -318,28 +318,4 @@ fn summary<const N: usize, W: Walker<N>>(
             b.period_multiple
         );
     }
-}
-
-/// The branches in each angle of the state, then the largest multiplier.
-fn sweep_figures<const N: usize, W: Walker<N>>(
-    w: &W,
-    r: &RangeArgs,
-    c: &Continuation<N>,
-) -> Vec<(String, Figure)> {
-    let unit = w.params().specs.iter().find(|s| s.name == r.param).map_or("", |s| s.unit);
-    let label =
-        if unit.is_empty() || unit == "1" { r.param.clone() } else { format!("{} [{unit}]", r.param) };
-    let names = w.state_names();
-    let units = w.state_units();
-    let mut figs: Vec<(String, Figure)> = (0..N)
-        .filter(|&i| units[i] == "rad")
-        .map(|i| {
-            (
-                format!("branches-{}", names[i]),
-                continuation_figure(w.name(), &label, &format!("{} [{}]", names[i], units[i]), i, r.log, c),
-            )
-        })
-        .collect();
-    figs.push(("multipliers".into(), multiplier_figure(w.name(), &label, r.log, c)));
-    figs
 }

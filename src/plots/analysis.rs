@@ -36,6 +36,7 @@ pub fn continuation_figure<const N: usize>(
     model: &str,
     param: &str,
     state_label: &str,
+    section: &str,
     index: usize,
     log_x: bool,
     cont: &Continuation<N>,
@@ -43,7 +44,7 @@ pub fn continuation_figure<const N: usize>(
     let mut fig = Figure::new(
         format!("{model}: gaits against {param}"),
         param.to_string(),
-        format!("{state_label}, just after heel strike"),
+        format!("{state_label}, just after {section}"),
     )
     .size(1000, 600)
     .x_log(log_x);
@@ -125,6 +126,7 @@ pub fn diagram_figure<const N: usize>(
     model: &str,
     param: &str,
     state_label: &str,
+    section: &str,
     index: usize,
     columns: &[DiagramColumn<N>],
 ) -> Figure {
@@ -138,7 +140,7 @@ pub fn diagram_figure<const N: usize>(
     let mut fig = Figure::new(
         format!("{model}: bifurcation diagram in {param}"),
         param.to_string(),
-        format!("{state_label}, just after heel strike"),
+        format!("{state_label}, just after {section}"),
     )
     .markers("walking", walking, 0);
     if let Some(c) = columns.iter().find(|c| c.failure.is_some()) {
@@ -154,6 +156,7 @@ pub fn basin_map<const N: usize>(
     x: &Axis,
     y: &Axis,
     names: [&str; N],
+    section: &str,
     attractors: &[String],
     cells: &[Cell],
     marks: Vec<(f64, f64, String)>,
@@ -162,8 +165,8 @@ pub fn basin_map<const N: usize>(
     let (hx, hy) = (half(x), half(y));
     let mut map = CellMap::new(
         format!("{model}: basin of attraction"),
-        format!("{} just after heel strike", names[x.index]),
-        format!("{} just after heel strike", names[y.index]),
+        format!("{} just after {section}", names[x.index]),
+        format!("{} just after {section}", names[y.index]),
         (x.lo - hx, x.hi + hx),
         (y.lo - hy, y.hi + hy),
         x.cells,

@@ -38,19 +38,6 @@ use crate::io::shortest;
 use crate::num::Direction;
 use crate::real::{Real, c};
 
-const fn positive(name: &'static str, unit: &'static str, default: f64, d: &'static str) -> ParamSpec {
-    ParamSpec {
-        name,
-        unit,
-        default,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description: d,
-    }
-}
-
 const HIP_TORQUE: ParamSpec = ParamSpec {
     name: "hip_torque",
     unit: "N m",
@@ -125,12 +112,12 @@ const fn slope(default: f64) -> ParamSpec {
 /// The compass gait's parameters with the given defaults for the leg mass, gravity and slope.
 const fn specs(m: f64, g: f64, gamma: f64) -> [ParamSpec; 16] {
     [
-        positive("m", "kg", m, "mass of each leg, a point at distance a from its foot"),
-        positive("mh", "kg", 10.0, "hip mass"),
-        positive("a", "m", 0.5, "foot to leg mass"),
-        positive("b", "m", 0.5, "leg mass to hip"),
-        positive("l", "m", 1.0, "leg length, l = a + b"),
-        positive("g", "m/s^2", g, "gravitational acceleration"),
+        ParamSpec::positive("m", "kg", m, "mass of each leg, a point at distance a from its foot"),
+        ParamSpec::positive("mh", "kg", 10.0, "hip mass"),
+        ParamSpec::positive("a", "m", 0.5, "foot to leg mass"),
+        ParamSpec::positive("b", "m", 0.5, "leg mass to hip"),
+        ParamSpec::positive("l", "m", 1.0, "leg length, l = a + b"),
+        ParamSpec::positive("g", "m/s^2", g, "gravitational acceleration"),
         slope(gamma),
         HIP_TORQUE,
         VIRTUAL_SLOPE,

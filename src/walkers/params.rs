@@ -43,6 +43,36 @@ impl ParamSpec {
         }
     }
 
+    /// A real parameter on the open range `(0, inf)` (a mass, a length, a stiffness, gravity).
+    pub const fn positive(
+        name: &'static str,
+        unit: &'static str,
+        default: f64,
+        description: &'static str,
+    ) -> ParamSpec {
+        ParamSpec {
+            name,
+            unit,
+            default,
+            min: 0.0,
+            max: f64::INFINITY,
+            open: true,
+            kind: ParamKind::Real,
+            description,
+        }
+    }
+
+    /// A real parameter on the closed range `[min, max]`.
+    pub const fn closed(
+        name: &'static str,
+        unit: &'static str,
+        default: f64,
+        (min, max): (f64, f64),
+        description: &'static str,
+    ) -> ParamSpec {
+        ParamSpec { name, unit, default, min, max, open: false, kind: ParamKind::Real, description }
+    }
+
     /// A real parameter on the closed range `[0, max]`, 0 by default (an actuator that is off
     /// unless set: an impulse, a work, a torso mass).
     pub const fn non_negative(

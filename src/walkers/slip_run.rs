@@ -36,36 +36,9 @@ use crate::real::{Real, c};
 /// Seyfarth et al. (2002), Sec. 2: m = 80 kg, l0 = 1 m, k = 20 kN/m, running at 5 m/s from
 /// an apex at 1 m; alpha = 68 deg lies inside the self-stable band at that stiffness (Fig. 3).
 pub const SPECS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "m",
-        unit: "kg",
-        default: 80.0,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description: "body mass",
-    },
-    ParamSpec {
-        name: "l0",
-        unit: "m",
-        default: 1.0,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description: "rest length of the leg spring",
-    },
-    ParamSpec {
-        name: "k",
-        unit: "N/m",
-        default: 20000.0,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description: "leg stiffness",
-    },
+    ParamSpec::positive("m", "kg", 80.0, "body mass"),
+    ParamSpec::positive("l0", "m", 1.0, "rest length of the leg spring"),
+    ParamSpec::positive("k", "N/m", 20000.0, "leg stiffness"),
     ParamSpec {
         name: "alpha",
         unit: "rad",
@@ -76,26 +49,13 @@ pub const SPECS: &[ParamSpec] = &[
         kind: ParamKind::Angle,
         description: "angle of attack: the leg's angle to the ground at touch-down",
     },
-    ParamSpec {
-        name: "speed",
-        unit: "m/s",
-        default: 5.0,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description: "horizontal speed at an apex of height l0, which sets the energy",
-    },
-    ParamSpec {
-        name: "g",
-        unit: "m/s^2",
-        default: 9.81,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description: "gravitational acceleration",
-    },
+    ParamSpec::positive(
+        "speed",
+        "m/s",
+        5.0,
+        "horizontal speed at an apex of height l0, which sets the energy",
+    ),
+    ParamSpec::positive("g", "m/s^2", 9.81, "gravitational acceleration"),
 ];
 
 /// The ground under the body: a run that reaches it has fallen.

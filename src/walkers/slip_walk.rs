@@ -40,9 +40,9 @@ use crate::real::{Real, c};
 /// `m = 80 kg`, `l0 = 1 m` (Geyer et al. 2006, as Seyfarth et al. 2002), `k = 15 kN/m`,
 /// `alpha = 70 deg` and a system energy of 820 J, where Ambler finds a stable walking gait.
 pub const SPECS: &[ParamSpec] = &[
-    positive("m", "kg", 80.0, "body mass"),
-    positive("l0", "m", 1.0, "rest length of each leg spring"),
-    positive("k", "N/m", 15000.0, "leg stiffness"),
+    ParamSpec::positive("m", "kg", 80.0, "body mass"),
+    ParamSpec::positive("l0", "m", 1.0, "rest length of each leg spring"),
+    ParamSpec::positive("k", "N/m", 15000.0, "leg stiffness"),
     ParamSpec {
         name: "alpha",
         unit: "rad",
@@ -53,32 +53,14 @@ pub const SPECS: &[ParamSpec] = &[
         kind: ParamKind::Angle,
         description: "angle of attack: the swing leg's angle to the ground at touch-down",
     },
-    positive(
+    ParamSpec::positive(
         "energy",
         "J",
         820.0,
         "system energy m v^2 / 2 + m g y + spring energy (height from the ground)",
     ),
-    positive("g", "m/s^2", 9.81, "gravitational acceleration"),
+    ParamSpec::positive("g", "m/s^2", 9.81, "gravitational acceleration"),
 ];
-
-const fn positive(
-    name: &'static str,
-    unit: &'static str,
-    default: f64,
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec {
-        name,
-        unit,
-        default,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description,
-    }
-}
 
 /// Walking's falls, shared by the modes (each mode's guards list the ones that apply).
 const GROUND: Guard =

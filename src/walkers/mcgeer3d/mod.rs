@@ -36,7 +36,7 @@
 mod dynamics;
 mod tree;
 
-use super::params::{ParamKind, ParamSpec, Params};
+use super::params::{ParamSpec, Params};
 use super::walker::{Joint, SCALED, Units, Walker, walker_from_params};
 use crate::error::{AmblerError, Result};
 use crate::hybrid::{Guard, GuardEffect, HybridModel};
@@ -48,11 +48,11 @@ use nalgebra::Complex;
 pub use tree::{build_tree, euler_angles, rotation, stance_rotation, swing_foot};
 
 const fn real(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
-    ParamSpec { name, unit: "", default, min, max, open: false, kind: ParamKind::Real, description: d }
+    ParamSpec::closed(name, "", default, (min, max), d)
 }
 
 const fn length(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
-    ParamSpec { name, unit: "l", default, min, max, open: false, kind: ParamKind::Real, description: d }
+    ParamSpec::closed(name, "l", default, (min, max), d)
 }
 
 /// McGeer (1991), Sec. 3, eq. 9 and Fig. 5; the chosen values in the module doc.

@@ -52,32 +52,14 @@ use crate::hybrid::{Guard, GuardEffect, HybridModel};
 use crate::num::Direction;
 use crate::real::Real;
 
-const fn positive(
-    name: &'static str,
-    unit: &'static str,
-    default: f64,
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec {
-        name,
-        unit,
-        default,
-        min: 0.0,
-        max: f64::INFINITY,
-        open: true,
-        kind: ParamKind::Real,
-        description,
-    }
-}
-
 /// A runner of 80 kg on legs of 1 m with the leg spring of Seyfarth et al. (2002), 20 kN/m;
 /// the leg's mass, centre of mass and radius of gyration in proportion to a human leg's
 /// (about an eighth of the body's mass each, the centre of mass 0.4 l below the hip, the
 /// radius of gyration a quarter of the leg). The hopper (`mcgeer-hop`) has the same.
 pub const SPECS: &[ParamSpec] = &[
-    positive("M", "kg", 60.0, "hip (body) mass"),
-    positive("m", "kg", 10.0, "mass of each leg"),
-    positive("c", "m", 0.4, "distance of a leg's centre of mass below the hip"),
+    ParamSpec::positive("M", "kg", 60.0, "hip (body) mass"),
+    ParamSpec::positive("m", "kg", 10.0, "mass of each leg"),
+    ParamSpec::positive("c", "m", 0.4, "distance of a leg's centre of mass below the hip"),
     ParamSpec {
         name: "rho",
         unit: "m",
@@ -88,16 +70,16 @@ pub const SPECS: &[ParamSpec] = &[
         kind: ParamKind::Real,
         description: "radius of gyration of a leg about its centre of mass",
     },
-    positive("l0", "m", 1.0, "rest length of the leg springs"),
-    positive("k", "N/m", 20000.0, "leg spring stiffness"),
-    positive("k_hip", "N m/rad", 100.0, "hip spring stiffness"),
-    positive(
+    ParamSpec::positive("l0", "m", 1.0, "rest length of the leg springs"),
+    ParamSpec::positive("k", "N/m", 20000.0, "leg spring stiffness"),
+    ParamSpec::positive("k_hip", "N m/rad", 100.0, "hip spring stiffness"),
+    ParamSpec::positive(
         "speed",
         "m/s",
         4.0,
         "speed with the hip at height l0, the legs vertical and still, which sets the energy",
     ),
-    positive("g", "m/s^2", 9.81, "gravitational acceleration"),
+    ParamSpec::positive("g", "m/s^2", 9.81, "gravitational acceleration"),
 ];
 
 const OTHER_FOOT: Guard = Guard {
