@@ -11,6 +11,7 @@ use ambler::human::simulate::{
     DRIVEN, DRIVEN_NAMES, Moments, Simulation, SimulationSettings, Tracking, simulate,
 };
 use ambler::human::trial_motion::{default_settings, trial_motion};
+use ambler::plots::nine_segment_animation;
 use ambler::viz::plot::Figure;
 use anyhow::{Result, bail};
 use clap::Args;
@@ -55,6 +56,8 @@ pub struct HumanSimulateArgs {
     /// Print one JSON object instead of the summary.
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub view: super::human_view::ViewArgs,
 }
 
 fn tracking(a: &HumanSimulateArgs) -> Result<Tracking> {
@@ -89,6 +92,7 @@ pub fn run(a: &HumanSimulateArgs) -> Result<()> {
     {
         check_targets([Some(p.as_path())])?;
     }
+    a.view.check()?;
     let tracking = tracking(a)?;
     let moments = match a.moments.as_str() {
         "plates" => Moments::Plates,
@@ -110,10 +114,13 @@ pub fn run(a: &HumanSimulateArgs) -> Result<()> {
     let settings =
         SimulationSettings { moments, stride: a.stride, tol: a.tol, ..SimulationSettings::new(tracking) };
     let sim = simulate(&model, &motion, &inverse, &settings)?;
+    let lines = summary(&sim, &c3d.path, &body_name, body.gravity);
     if a.json {
         outln!("{}", serde_json::to_string_pretty(&json(&sim, &c3d.path, &body_name, body.gravity))?);
     } else {
-        summary(&sim, &c3d.path, &body_name, body.gravity);
+        for l in &lines {
+            outln!("{l}");
+        }
     }
     if let Some(out) = &a.out {
         write_atomic(out, csv(&sim).as_bytes())?;
@@ -121,13 +128,24 @@ pub fn run(a: &HumanSimulateArgs) -> Result<()> {
             outln!("results: {} ({} frames)", out.display(), sim.samples.len());
         }
     }
+    let figs = figures(&sim, body.mass_kg * body.gravity);
     if let Some(p) = &a.plot {
-        let wrote = write_figures(p, &figures(&sim, body.mass_kg * body.gravity))?;
+        let wrote = write_figures(p, &figs)?;
         if !a.json {
             for w in wrote {
                 outln!("wrote {}", w.display());
             }
         }
+    }
+    if a.view.wanted() {
+        let anim = nine_segment_animation(&model, &motion, &sim, a.view.grf_scale)?;
+        let about = "<p>The measured body (grey, wide: the trial's coordinates at each frame, as the \
+            inverse dynamics uses them, with each plate's load moved with the foot) under the simulated \
+            one (blue), on one ground: both start from the measured state and hold their contacts where \
+            the measured feet are, so overlaid they show how far each joint and each foot's force has left \
+            the measurement. Dots: joint centres; small circles: the contact points, filled while the \
+            phase holds them; arrows: each foot's ground force from its centre of pressure.</p>";
+        a.view.write(&anim, &lines, about, &figs, a.json)?;
     }
     Ok(())
 }
@@ -139,68 +157,70 @@ fn tracking_line(t: &Tracking) -> String {
     }
 }
 
-fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) {
+fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> Vec<String> {
+    let mut out = Vec::new();
     let s = &sim.settings;
-    outln!(
+    out.push(format!(
         "{path}: gait cycle {} from the right foot strike at {:.3} s to {:.3} s ({:.3} s)",
         s.stride,
         sim.start,
         sim.end,
         sim.end - sim.start
-    );
-    outln!("body: {body_name}, g {gravity} m/s^2, toes locked (no toe marker)");
+    ));
+    out.push(format!("body: {body_name}, g {gravity} m/s^2, toes locked (no toe marker)"));
     let moments = match s.moments {
         Moments::Plates => "inverse dynamics with the plates",
         Moments::Kinematic => "inverse dynamics from kinematics alone",
     };
-    outln!("moments: {moments}, linear between frames; the trial's phases ({} changes)", sim.phase_changes);
-    outln!("tracking: {}", tracking_line(&s.tracking));
-    outln!(
+    out.push(format!("moments: {moments}, linear between frames; the trial's phases ({} changes)", sim.phase_changes));
+    out.push(format!("tracking: {}", tracking_line(&s.tracking)));
+    out.push(format!(
         "dop853 at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
         ambler::io::shortest(s.tol),
         sim.stats.accepted,
         sim.stats.rejected,
         sim.stats.rhs_evals
-    );
+    ));
     let last = sim.samples.last().map_or(sim.start, |x| x.time);
     match &sim.stopped {
-        None => outln!("simulated the whole gait cycle ({} frames)", sim.samples.len()),
-        Some(why) => outln!("stopped at {last:.3} s ({:.0} % of the cycle): {why}", sim.percent(last)),
+        None => out.push(format!("simulated the whole gait cycle ({} frames)", sim.samples.len())),
+        Some(why) => out.push(format!("stopped at {last:.3} s ({:.0} % of the cycle): {why}", sim.percent(last))),
     }
     let limit = s.departure.to_degrees();
     match &sim.departure {
-        Some(d) => outln!(
+        Some(d) => out.push(format!(
             "left the measured motion by {limit} deg: {} at {:.3} s ({:.1} % of the cycle)",
             d.joint,
             d.time,
             d.percent
-        ),
-        None => outln!("every joint stayed within {limit} deg of the measured angle"),
+        )),
+        None => out.push(format!("every joint stayed within {limit} deg of the measured angle")),
     }
     let (rms, hat) = sim.rms_errors();
-    outln!("joint angle error, simulated - measured, RMS [deg]:");
-    outln!("  {:<8}{:>10}{:>10}", "joint", "left", "right");
+    out.push("joint angle error, simulated - measured, RMS [deg]:".into());
+    out.push(format!("  {:<8}{:>10}{:>10}", "joint", "left", "right"));
     for (j, name) in ["hip", "knee", "ankle"].iter().enumerate() {
-        outln!("  {:<8}{:>10.3}{:>10.3}", name, rms[j].to_degrees(), rms[3 + j].to_degrees());
+        out.push(format!("  {:<8}{:>10.3}{:>10.3}", name, rms[j].to_degrees(), rms[3 + j].to_degrees()));
     }
-    outln!("  HAT tilt {:.3} deg", hat.to_degrees());
+    out.push(format!("  HAT tilt {:.3} deg", hat.to_degrees()));
     if !matches!(s.tracking, Tracking::None) {
-        outln!(
+        out.push(format!(
             "feedback share of the joint moments (RMS feedback / RMS total): {:.1} %",
             100.0 * sim.feedback_share()
-        );
+        ));
     }
     match sim.unphysical_contacts() {
         (None, _) => {
-            outln!("contacts physical at every frame (normal forces positive, inside the friction cone)")
+            out.push("contacts physical at every frame (normal forces positive, inside the friction cone)".into())
         }
-        (Some(first), n) => outln!(
+        (Some(first), n) => out.push(format!(
             "contacts not physical at {n} of {} frames, first at {:.3} s ({})",
             sim.samples.len(),
             first.time,
             first.phase.label()
-        ),
+        )),
     }
+    out
 }
 
 fn json(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> serde_json::Value {

@@ -22,6 +22,7 @@ mod gait_report;
 mod grid;
 mod human;
 mod human_simulate;
+mod human_view;
 mod metastable;
 mod models;
 mod passage;

@@ -10,6 +10,7 @@ use ambler::human::seven_link_sim::{
     Gains, Run, Sample, com_arcs, humps, plate_rms_bw, rms_difference, run_prescribed, run_tracked,
 };
 use ambler::num::{Method, Options};
+use ambler::plots::seven_link_animation;
 use ambler::viz::plot::Figure;
 use anyhow::{Context, Result, bail};
 use clap::Args;
@@ -72,6 +73,17 @@ pub struct SevenLinkArgs {
     /// folder (SVG and PNG), or one of them to FILE.svg|png (the ground force).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub view: super::human_view::ViewArgs,
+}
+
+/// Print a line and keep it for the report page.
+macro_rules! say {
+    ($t:expr, $($arg:tt)*) => {{
+        let line = format!($($arg)*);
+        outln!("{line}");
+        $t.push(line);
+    }};
 }
 
 /// Samples every 2.5 ms.
@@ -117,7 +129,9 @@ fn pct(t: f64, period: f64) -> f64 {
 }
 
 pub fn run(a: &SevenLinkArgs) -> Result<()> {
+    let t = &mut Vec::new();
     check_targets([a.out.as_deref()])?;
+    a.view.check()?;
     let opts = options(&a.integrator, a.dt, a.tol)?;
     if !(1..=20).contains(&a.strides) {
         bail!("--strides {} is out of range; valid: 1 to 20", a.strides);
@@ -132,7 +146,7 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
     let mut sl = SevenLink::new(&body)?;
     let fit = if a.no_fit { None } else { fit_feet(&mut sl, &mut motion) };
     let w = sl.weight();
-    outln!(
+    say!(t, 
         "seven-link model ({}): {:.2} kg, upper body {:.2} kg; 8 sole spheres, k {} N/m, c {} N s/m, mu {}",
         a.body,
         sl.mass(),
@@ -141,7 +155,7 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         body.contact.damping,
         body.contact.friction
     );
-    outln!(
+    say!(t, 
         "trial {}: stride {} from the right foot strike at {:.3} s, {:.3} s long",
         a.trial.display(),
         a.stride,
@@ -150,28 +164,28 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
     );
     let ev: Vec<String> =
         motion.events.iter().map(|(n, t)| format!("{n} {:.0} %", pct(*t, motion.period))).collect();
-    outln!("  events: {}", ev.join(", "));
+    say!(t, "  events: {}", ev.join(", "));
     match fit {
-        Some(f) => outln!(
+        Some(f) => say!(t, 
             "  feet fitted to the stride: ankle offsets {:.2} and {:.2} deg, soles shifted {:.1} and {:.1} mm (left, right)",
             f.ankle_offset[0].to_degrees(),
             f.ankle_offset[1].to_degrees(),
             1000.0 * f.sole_shift[0],
             1000.0 * f.sole_shift[1]
         ),
-        None => outln!("  feet not fitted (the measured angles as they are)"),
+        None => say!(t, "  feet not fitted (the measured angles as they are)"),
     }
     let reference = run_prescribed(&sl, &motion, opts, SAMPLE_DT, a.strides)
         .context("the prescribed-motion run failed")?;
-    outln!("prescribed joints, base free in x and y ({}):", describe(&opts));
-    summarise(&reference, &motion, w);
+    say!(t, "prescribed joints, base free in x and y ({}):", describe(&opts));
+    summarise(t, &reference, &motion, w);
     let mut shown = reference.clone();
     if a.tracked {
         let gains = Gains { kp: a.kp, kd: a.kd };
         let tracked = run_tracked(&sl, &motion, &reference, gains, opts, SAMPLE_DT, a.strides)
             .context("the tracked run failed")?;
-        outln!("torque-driven joints, PD tracking (kp {} N m/rad, kd {} N m s/rad):", a.kp, a.kd);
-        summarise(&tracked, &motion, w);
+        say!(t, "torque-driven joints, PD tracking (kp {} N m/rad, kd {} N m s/rad):", a.kp, a.kd);
+        summarise(t, &tracked, &motion, w);
         let err = tracked
             .samples
             .iter()
@@ -183,7 +197,7 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         let share = |f: &dyn Fn(&Sample) -> [f64; 6]| {
             tracked.samples.iter().flat_map(f).map(|x| x * x).sum::<f64>().sqrt()
         };
-        outln!(
+        say!(t, 
             "  largest joint tracking error {:.2} deg; feedback {:.1} % of the joint torques (RMS)",
             err.to_degrees(),
             100.0 * share(&|s| s.feedback) / share(&|s| s.torque)
@@ -191,18 +205,30 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         shown = tracked;
     }
     if a.euler_steps {
-        euler_steps(&sl, &motion, w)?;
+        euler_steps(t, &sl, &motion, w)?;
     }
     if a.kc_table {
-        kc_table(&sl, &motion, opts)?;
+        kc_table(t, &sl, &motion, opts)?;
     }
     if let Some(out) = &a.out {
         write_atomic(out, csv(&shown, &motion, w).as_bytes())?;
-        outln!("wrote {}", out.display());
+        say!(t, "wrote {}", out.display());
     }
+    let figs = figures(&shown, &motion, w);
     if let Some(dir) = &a.plot {
-        let files = write_figures(dir, &figures(&shown, &motion, w))?;
-        outln!("wrote {} pictures into {}", files.len(), dir.display());
+        let files = write_figures(dir, &figs)?;
+        say!(t, "wrote {} pictures into {}", files.len(), dir.display());
+    }
+    if a.view.wanted() {
+        let measured = a.tracked.then_some(reference.samples.as_slice());
+        // every fourth sample: 100 frames a second of the walk
+        let anim = seven_link_animation(&sl, &shown.samples, measured, motion.period, a.view.grf_scale, 4)?;
+        let about = "<p>The model in blue with its sole spheres (circles), each sphere's \
+            spring-damper force (thin arrows) and each foot's resultant from its centre of pressure \
+            (wide arrows). With <code>--tracked</code> the prescribed run (the joints on the measured \
+            angles) is drawn under it in grey; without, the run shown is the prescribed one, whose \
+            joints are the measured angles.</p>";
+        a.view.write(&anim, t, about, &figs, false)?;
     }
     Ok(())
 }
@@ -215,9 +241,9 @@ fn describe(o: &Options) -> String {
     }
 }
 
-fn summarise(r: &Run, motion: &GaitMotion, w: f64) {
+fn summarise(t: &mut Vec<String>, r: &Run, motion: &GaitMotion, w: f64) {
     let p = motion.period;
-    outln!(
+    say!(t, 
         "  {} steps ({} rejected), {} right-hand sides",
         r.stats.accepted,
         r.stats.rejected,
@@ -225,7 +251,7 @@ fn summarise(r: &Run, motion: &GaitMotion, w: f64) {
     );
     for (foot, name) in [(1, "right"), (0, "left")] {
         match humps(&r.samples, foot, w) {
-            Some(h) => outln!(
+            Some(h) => say!(t, 
                 "  {name} foot vertical force [BW]: max {:.3} at {:.0} %, min {:.3} at {:.0} %, max {:.3} at {:.0} %",
                 h.first_max.1,
                 pct(h.first_max.0, p),
@@ -234,16 +260,16 @@ fn summarise(r: &Run, motion: &GaitMotion, w: f64) {
                 h.second_max.1,
                 pct(h.second_max.0, p)
             ),
-            None => outln!("  {name} foot: no stance with two maxima"),
+            None => say!(t, "  {name} foot: no stance with two maxima"),
         }
     }
     let arcs = com_arcs(&r.samples, 0.002);
     let ys: Vec<f64> = r.samples.iter().map(|s| s.com[1]).collect();
     let (lo, hi) = ys.iter().fold((f64::MAX, f64::MIN), |(a, b), &y| (a.min(y), b.max(y)));
     let at: Vec<String> = arcs.iter().map(|(t, _)| format!("{:.0} %", pct(*t, p))).collect();
-    outln!("  mass centre: {} arcs (tops at {}), height {:.3} to {:.3} m", arcs.len(), at.join(", "), lo, hi);
+    say!(t, "  mass centre: {} arcs (tops at {}), height {:.3} to {:.3} m", arcs.len(), at.join(", "), lo, hi);
     let last = r.samples.last().map_or(0.0, |s| s.com[0] - r.samples[0].com[0]);
-    outln!("  walked {:.3} m, {:.3} m/s", last, last / r.samples.last().map_or(1.0, |s| s.t));
+    say!(t, "  walked {:.3} m, {:.3} m/s", last, last / r.samples.last().map_or(1.0, |s| s.t));
     let names = ["hip", "knee", "ankle"];
     let peaks: Vec<String> = (0..3)
         .map(|j| {
@@ -251,33 +277,33 @@ fn summarise(r: &Run, motion: &GaitMotion, w: f64) {
             format!("{} {:.1}", names[j], m)
         })
         .collect();
-    outln!("  largest right-leg torques [N m]: {}", peaks.join(", "));
-    outln!("  total vertical force against the plates: RMS {:.3} BW", plate_rms_bw(&r.samples, motion, w));
+    say!(t, "  largest right-leg torques [N m]: {}", peaks.join(", "));
+    say!(t, "  total vertical force against the plates: RMS {:.3} BW", plate_rms_bw(&r.samples, motion, w));
 }
 
 /// Euler's step for 1 % and 5 % of body weight (RMS of the total vertical force) against
 /// dop853 at tolerance 1e-10.
-fn euler_steps(sl: &SevenLink, motion: &GaitMotion, w: f64) -> Result<()> {
+fn euler_steps(t: &mut Vec<String>, sl: &SevenLink, motion: &GaitMotion, w: f64) -> Result<()> {
     let reference =
         run_prescribed(sl, motion, Options { rtol: 1e-10, atol: 1e-10, ..Options::default() }, SAMPLE_DT, 1)?;
     let fy = |r: &Run| r.samples.iter().map(|s| s.vertical() / w).collect::<Vec<f64>>();
     let f_ref = fy(&reference);
-    outln!("Euler's step against dop853 at tolerance 1e-10 ({} steps):", reference.stats.accepted);
-    outln!("  step [s]   RMS vertical force error [BW]");
+    say!(t, "Euler's step against dop853 at tolerance 1e-10 ({} steps):", reference.stats.accepted);
+    say!(t, "  step [s]   RMS vertical force error [BW]");
     for dt in [2.5e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2.5e-5, 1e-5] {
         let o = Options { method: Method::Euler, dt, max_steps: 1_000_000, ..Options::default() };
         match run_prescribed(sl, motion, o, SAMPLE_DT, 1) {
-            Ok(r) => outln!("  {dt:<9}  {:.4}", rms_difference(&fy(&r), &f_ref)),
-            Err(e) => outln!("  {dt:<9}  fails: {e}"),
+            Ok(r) => say!(t, "  {dt:<9}  {:.4}", rms_difference(&fy(&r), &f_ref)),
+            Err(e) => say!(t, "  {dt:<9}  fails: {e}"),
         }
     }
     Ok(())
 }
 
 /// Peaks of the right foot's vertical force and the plate RMS for a few k and c.
-fn kc_table(base: &SevenLink, motion: &GaitMotion, opts: Options) -> Result<()> {
-    outln!("contact stiffness and damping (per sphere) against the vertical force [BW]:");
-    outln!("  k [N/m]   c [N s/m]  first max  minimum  second max  largest  plates RMS");
+fn kc_table(t: &mut Vec<String>, base: &SevenLink, motion: &GaitMotion, opts: Options) -> Result<()> {
+    say!(t, "contact stiffness and damping (per sphere) against the vertical force [BW]:");
+    say!(t, "  k [N/m]   c [N s/m]  first max  minimum  second max  largest  plates RMS");
     for k in [5e4, 2e5, 1e6] {
         for c in [500.0, 2000.0, 5000.0] {
             let mut sl = base.clone();
@@ -289,13 +315,13 @@ fn kc_table(base: &SevenLink, motion: &GaitMotion, opts: Options) -> Result<()> 
             let top = r.samples.iter().map(|s| s.vertical() / w).fold(0.0, f64::max);
             let rms = plate_rms_bw(&r.samples, motion, w);
             match humps(&r.samples, 1, w) {
-                Some(h) => outln!(
+                Some(h) => say!(t, 
                     "  {k:<9} {c:<9}  {:>9.3}  {:>7.3}  {:>10.3}  {top:>7.3}  {rms:>10.3}",
                     h.first_max.1,
                     h.minimum.1,
                     h.second_max.1
                 ),
-                None => outln!("  {k:<9} {c:<9}  (no two-humped stance)  {top:>7.3}  {rms:>10.3}"),
+                None => say!(t, "  {k:<9} {c:<9}  (no two-humped stance)  {top:>7.3}  {rms:>10.3}"),
             }
         }
     }

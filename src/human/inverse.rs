@@ -126,6 +126,16 @@ fn cop_of_contact(model: &NineSegment, side: usize, c: FootContact) -> f64 {
     }
 }
 
+/// The plate load of foot `side` at frame `i` moved with the foot (after kinematics at the
+/// frame's `q`): the wrench is carried by the model ankle's offset `d` from the measured ankle,
+/// `M' = M + d_x F_y - d_y F_x`.
+pub fn plate_wrench(model: &NineSegment, motion: &TrialMotion, side: usize, i: usize) -> Wrench {
+    let l = motion.plate_load[side][i];
+    let p = point_position(&model.data, model.tree.legs[side].foot, [0.0; 3]);
+    let d = [p[0] - motion.ankle[side][i][0], p[1] - motion.ankle[side][i][1]];
+    [l[0], l[1], l[2] + d[0] * l[1] - d[1] * l[0]]
+}
+
 /// The whole-body inverse dynamics of `motion` on `model`.
 pub fn whole_body_inverse(model: &mut NineSegment, motion: &TrialMotion) -> Result<WholeBodyInverse> {
     let legs = model.tree.legs;
@@ -172,12 +182,7 @@ pub fn whole_body_inverse(model: &mut NineSegment, motion: &TrialMotion) -> Resu
                 feet[low] = total;
             }
         }
-        let plates: [Wrench; 2] = std::array::from_fn(|s| {
-            let l = motion.plate_load[s][i];
-            let p = ankle(&model.data, s);
-            let d = [p[0] - motion.ankle[s][i][0], p[1] - motion.ankle[s][i][1]];
-            [l[0], l[1], l[2] + d[0] * l[1] - d[1] * l[0]]
-        });
+        let plates: [Wrench; 2] = std::array::from_fn(|s| plate_wrench(model, motion, s, i));
         let (moments_plates, residual_plates) = moments_under(model, q, v, a, &phase, &plates)?;
         let (moments_kinematic, _) = moments_under(model, q, v, a, &phase, &feet)?;
         let plates_grf =

@@ -99,6 +99,14 @@ pub struct FootLoad {
     pub cop: f64,
 }
 
+impl FootLoad {
+    /// The load of a ground wrench `(F_x, F_y, M)` (moment about the origin): its centre of
+    /// pressure on `y = 0` is `M / F_y` while `F_y > 0`.
+    pub fn from_wrench(w: [f64; 3]) -> FootLoad {
+        FootLoad { force: [w[0], w[1]], moment: w[2], cop: if w[1] > 0.0 { w[2] / w[1] } else { f64::NAN } }
+    }
+}
+
 /// How far a phase's contacts are from being unphysical (each positive while physical).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactMargins {
@@ -286,12 +294,7 @@ impl NineSegment {
             load.moment += p[0] * f[1] - p[1] * f[0];
             row += n;
         }
-        for load in &mut loads {
-            if load.force[1] > 0.0 {
-                load.cop = load.moment / load.force[1];
-            }
-        }
-        loads
+        loads.map(|l| FootLoad::from_wrench([l.force[0], l.force[1], l.moment]))
     }
 
     /// The physical-contact margins of the multipliers `l` of `phase`.

@@ -1,6 +1,6 @@
 //! Pictures of walkers and their gaits, built from simulations and gait analyses and drawn by
 //! [`crate::viz`]: angles against time, phase portraits, the hip's path, ground reaction
-//! forces, multipliers against the unit circle, and the walker walking.
+//! forces, multipliers against the unit circle, the walker walking, and the human models walking.
 
 mod analysis;
 mod animation;
@@ -8,6 +8,9 @@ mod contour;
 mod design;
 mod eigen;
 mod gait_report;
+mod human_animation;
+mod human_poses;
+mod human_scene;
 mod stability;
 mod terrain;
 mod timeline;
@@ -19,6 +22,9 @@ pub use contour::{CONTOUR_BANDS, contour_map};
 pub use design::{pareto_figure, search_figure};
 pub use eigen::eigenvalue_figure;
 pub use gait_report::{SideBand, cycle_panel, side_colour};
+pub use human_animation::{nine_segment_animation, seven_link_animation};
+pub use human_poses::{SevenLinkScratch, load_arrow, nine_segment_figure, seven_link_figure};
+pub use human_scene::{AppliedForce, BodyFigure, MEASURED, SIMULATED, SceneFrame, Style, arrow, body_animation};
 pub use stability::{STABLE_BANDS, stability_figure};
 pub use terrain::{metastable_map, mfpt_figure, survival_figure};
 pub use timeline::{Timeline, timeline};
