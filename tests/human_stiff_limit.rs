@@ -212,10 +212,15 @@ fn stiff_spring_feet_approach_the_constrained_nine_segment_model() {
     for r in &rows {
         eprintln!("  {:e} {:.3e} {:.3e} {:.3e} {:.3e}", r.0, r.1, r.2, r.3, r.4);
     }
+    // measured: force 3.7e-3, 2.5e-4, 2.1e-5 BW; centre of pressure 8.3e-4, 5.0e-5, 4.0e-6 m;
+    // joint angles 2.7e-3, 2.4e-4, 2.2e-5 rad for k = 1e5, 1e6, 1e7 N/m: about 1/k
     for w in rows.windows(2) {
         let (a, b) = (w[0], w[1]);
-        assert!(b.1 < a.1 && b.2 < a.2 && b.3 < a.3 && b.4 < a.4, "no approach to the constrained model: {rows:?}");
+        assert!(
+            b.1 < a.1 / 5.0 && b.2 < a.2 / 5.0 && b.3 < a.3 / 5.0 && b.4 < a.4 / 5.0,
+            "no approach to the constrained model by a factor 5 a decade: {rows:?}"
+        );
     }
     let last = rows[2];
-    assert!(last.1 < 1e-2 && last.2 < 1e-3 && last.3 < 1e-3, "k = 1e7: {last:?}");
+    assert!(last.1 < 1e-4 && last.2 < 1e-5 && last.3 < 1e-4, "k = 1e7: {last:?}");
 }

@@ -106,8 +106,9 @@ fn seven_link_figure_draws_its_spheres_and_their_forces() {
     let b = SevenLinkBody::table3(SUBJECT_MASS);
     let sl = SevenLink::new(&b).unwrap();
     let mut ws = SevenLinkScratch::new(&sl);
-    let joints = [0.2, -0.3, 0.1, -0.1, -0.1, 0.2];
-    // the right foot level (angles sum to zero) and pressed 2 mm into the floor
+    let joints = [0.4, -0.6, 0.2, -0.1, -0.1, 0.2];
+    // both feet level (angles sum to zero), the right pressed 2 mm into the floor, the left 3 cm
+    // above it
     let (lt, ls, h) = (b.thigh.length, b.shank.length, b.foot.ankle_height);
     let y = lt * (-0.1f64).cos() + ls * (-0.2f64).cos() + h - 0.002;
     let mut q = [0.0; NQ];
@@ -264,10 +265,10 @@ fn seven_link_animates_its_stride() {
     let (ok, out, err) = ambler(&["human", "seven-link", &trial(), "--animate", html.to_str().unwrap()]);
     assert!(ok, "{err}");
     let page = std::fs::read_to_string(&html).unwrap();
-    // 1.168 s every 2.5 ms is 468 samples and the start; every fourth drawn
+    // 1.168 s every 2.5 ms is 467 steps, 468 samples with the start; every fourth drawn
     let n = frames(&page);
-    assert_eq!(n, 118, "{out}");
-    assert!(out.contains(&format!("animation: {} (118 frames)", html.display())));
+    assert_eq!(n, 117, "{out}");
+    assert!(out.contains(&format!("animation: {} (117 frames)", html.display())));
     assert!(page.contains("sole spheres"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
