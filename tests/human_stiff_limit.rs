@@ -16,7 +16,8 @@ use ambler::human::seven_link::{NQ, SUBJECT_HEIGHT, SUBJECT_MASS, SevenLink, Sev
 use ambler::human::shared_body::nine_segment_body;
 use ambler::mech::multibody::spatial::Force;
 use ambler::mech::multibody::{
-    Constraint, Data, SphereContact, compliant_forces, constrained_dynamics, forward_dynamics, forward_kinematics,
+    Constraint, Data, SphereContact, compliant_forces, constrained_dynamics, forward_dynamics,
+    forward_kinematics,
 };
 use ambler::num::{Method, OdeSystem, Options, integrate};
 use std::cell::RefCell;
@@ -51,7 +52,8 @@ impl OdeSystem for Rigid {
         let m = &mut *self.model.borrow_mut();
         let n = m.tree.model.nv;
         let tau = vec![0.0; n];
-        let (qdd, _) = constrained_dynamics(&m.tree.model, &mut m.data, &x[..n], &x[n..], &tau, &self.cons).unwrap();
+        let (qdd, _) =
+            constrained_dynamics(&m.tree.model, &mut m.data, &x[..n], &x[n..], &tau, &self.cons).unwrap();
         dx[n..].copy_from_slice(qdd);
         dx[..n].copy_from_slice(&x[n..]);
     }
@@ -67,7 +69,11 @@ struct Soft<'a> {
 
 impl<'a> Soft<'a> {
     fn new(sl: &'a SevenLink) -> Soft<'a> {
-        let ws = (Data::new(&sl.model), vec![Force::zero(); sl.model.nb()], vec![SphereContact::zero(); sl.spheres.len()]);
+        let ws = (
+            Data::new(&sl.model),
+            vec![Force::zero(); sl.model.nb()],
+            vec![SphereContact::zero(); sl.spheres.len()],
+        );
         Soft { sl, ws: RefCell::new(ws) }
     }
     /// Each foot's ground wrench: force and moment about the origin.
@@ -126,7 +132,10 @@ fn the_shared_body_has_the_seven_link_segments() {
     let ball = [nine.tree.lengths.ball, -nine.tree.lengths.ankle_height];
     let toe_com = [ball[0] + toes.com[0], ball[1] + toes.com[1]];
     let m = rear.mass + toes.mass;
-    let com = [(rear.mass * rear.com[0] + toes.mass * toe_com[0]) / m, (rear.mass * rear.com[1] + toes.mass * toe_com[1]) / m];
+    let com = [
+        (rear.mass * rear.com[0] + toes.mass * toe_com[0]) / m,
+        (rear.mass * rear.com[1] + toes.mass * toe_com[1]) / m,
+    ];
     let d2 = |p: [f64; 2]| (p[0] - com[0]).powi(2) + (p[1] - com[1]).powi(2);
     let inertia = rear.inertia_com[2][2]
         + rear.mass * d2([rear.com[0], rear.com[1]])
@@ -172,7 +181,8 @@ fn stiff_spring_feet_approach_the_constrained_nine_segment_model() {
     let (xr, _) = integrate(&rigid, opts(1e-12), 0.0, &x0, T1).unwrap();
     let n = nine.tree.model.nv;
     let tau = vec![0.0; n];
-    let (_, l) = constrained_dynamics(&nine.tree.model, &mut nine.data, &xr[..n], &xr[n..], &tau, &cons).unwrap();
+    let (_, l) =
+        constrained_dynamics(&nine.tree.model, &mut nine.data, &xr[..n], &xr[n..], &tau, &cons).unwrap();
     let l = l.to_vec();
     let rigid_loads = nine.foot_loads(&phase, &l);
     let total = rigid_loads[0].force[1] + rigid_loads[1].force[1];
@@ -200,7 +210,9 @@ fn stiff_spring_feet_approach_the_constrained_nine_segment_model() {
         let (xs, _) = integrate(&soft, opts(1e-10), 0.0, &x, T1).unwrap();
         let loads = soft.loads(&xs);
         let force = (0..2)
-            .map(|s| (loads[s][0] - rigid_loads[s].force[0]).hypot(loads[s][1] - rigid_loads[s].force[1]) / weight)
+            .map(|s| {
+                (loads[s][0] - rigid_loads[s].force[0]).hypot(loads[s][1] - rigid_loads[s].force[1]) / weight
+            })
             .fold(0.0, f64::max);
         let cop = (0..2).map(|s| (loads[s][2] / loads[s][1] - rigid_loads[s].cop).abs()).fold(0.0, f64::max);
         let angle = (0..6).map(|i| (xs[2 + i] - rigid_joints[i]).abs()).fold(0.0, f64::max);

@@ -4,7 +4,8 @@
 use ambler::human::body::HumanBody;
 use ambler::human::nine_segment::{FootContact, FootLoad, NineSegment, Phase};
 use ambler::human::seven_link::{NQ, SUBJECT_MASS, SevenLink, SevenLinkBody};
-use ambler::plots::{AppliedForce, BodyFigure, SIMULATED, SevenLinkScratch, arrow, nine_segment_figure, seven_link_figure};
+use ambler::human::seven_link_sim::Workspace;
+use ambler::plots::{AppliedForce, BodyFigure, SIMULATED, arrow, nine_segment_figure, seven_link_figure};
 use ambler::viz::Shape;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -75,7 +76,10 @@ fn flat_feet_stand_on_the_ground_and_the_arrows_start_at_the_centre_of_pressure(
     let mut m = NineSegment::new(&HumanBody::nine_segment()).unwrap();
     let q = m.tree.configuration(0.2, m.tree.standing_height(), 0.0, [[0.0; 4]; 2]);
     let phase = Phase { feet: [FootContact::Flat, FootContact::Flat], toes_locked: true };
-    let loads = [FootLoad::from_wrench([30.0, 250.0, 250.0 * 0.21]), FootLoad::from_wrench([-20.0, 300.0, 300.0 * 0.25])];
+    let loads = [
+        FootLoad::from_wrench([30.0, 250.0, 250.0 * 0.21]),
+        FootLoad::from_wrench([-20.0, 300.0, 300.0 * 0.25]),
+    ];
     let fig = nine_segment_figure(&mut m, &q, Some(&phase), &loads).unwrap();
     let held: Vec<P> = fig.contacts.iter().filter(|(_, on)| *on).map(|(p, _)| *p).collect();
     assert_eq!(held.len(), 4, "heel and ball of each foot: {:?}", fig.contacts);
@@ -87,7 +91,11 @@ fn flat_feet_stand_on_the_ground_and_the_arrows_start_at_the_centre_of_pressure(
         // the shaft starts at the centre of pressure, the head's tip is force / scale from it
         let start = (cop, 0.0);
         assert!((l.cop - cop).abs() < 1e-12);
-        assert!(shapes.iter().any(|s| matches!(s, Shape::Line { a, width, .. } if close(*a, start, 1e-12) && *width > 2.0)));
+        assert!(
+            shapes.iter().any(
+                |s| matches!(s, Shape::Line { a, width, .. } if close(*a, start, 1e-12) && *width > 2.0)
+            )
+        );
         let tip = (cop + l.force[0] / scale, l.force[1] / scale);
         assert!(
             shapes.iter().any(|s| matches!(s, Shape::Polygon { points, .. } if close(points[0], tip, 1e-12))),
@@ -105,7 +113,7 @@ fn flat_feet_stand_on_the_ground_and_the_arrows_start_at_the_centre_of_pressure(
 fn seven_link_figure_draws_its_spheres_and_their_forces() {
     let b = SevenLinkBody::table3(SUBJECT_MASS);
     let sl = SevenLink::new(&b).unwrap();
-    let mut ws = SevenLinkScratch::new(&sl);
+    let mut ws = Workspace::new(&sl);
     let joints = [0.4, -0.6, 0.2, -0.1, -0.1, 0.2];
     // both feet level (angles sum to zero), the right pressed 2 mm into the floor, the left 3 cm
     // above it
@@ -129,7 +137,12 @@ fn seven_link_figure_draws_its_spheres_and_their_forces() {
             assert!(has_segment(&fig, a, c), "side {side}: {a:?} to {c:?}");
         }
         for x in [heel, toe] {
-            let centre = turn(ankle, f, if x == heel { -b.foot.heel_behind_ankle } else { b.foot.length - b.foot.heel_behind_ankle }, -h + b.foot.sphere_radius);
+            let centre = turn(
+                ankle,
+                f,
+                if x == heel { -b.foot.heel_behind_ankle } else { b.foot.length - b.foot.heel_behind_ankle },
+                -h + b.foot.sphere_radius,
+            );
             assert!(fig.spheres.iter().any(|(c, r)| close(*c, centre, 1e-12) && *r == b.foot.sphere_radius));
         }
     }
@@ -144,7 +157,9 @@ fn seven_link_figure_draws_its_spheres_and_their_forces() {
     // the heel and toe pairs (equal forces: halfway)
     assert!((sum.1 - 400.0).abs() < 1e-6, "{sum:?}");
     let xs: Vec<f64> = fig.point_forces.iter().map(|f| f.at.0).collect();
-    let mid = 0.5 * (xs.iter().cloned().fold(f64::INFINITY, f64::min) + xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
+    let mid = 0.5
+        * (xs.iter().cloned().fold(f64::INFINITY, f64::min)
+            + xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
     assert!((load.at.0 - mid).abs() < 1e-9 && load.at.1 == 0.0, "{load:?}, halfway {mid}");
 }
 
@@ -165,7 +180,11 @@ fn scratch(name: &str) -> PathBuf {
 
 fn ambler(args: &[&str]) -> (bool, String, String) {
     let o = Command::new(env!("CARGO_BIN_EXE_ambler")).args(args).output().unwrap();
-    (o.status.success(), String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
 }
 
 /// The number of frames a player holds.
@@ -175,7 +194,8 @@ fn frames(html: &str) -> usize {
 }
 
 fn files_in(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = walk(dir).into_iter().map(|p| p.strip_prefix(dir).unwrap().display().to_string()).collect();
+    let mut v: Vec<String> =
+        walk(dir).into_iter().map(|p| p.strip_prefix(dir).unwrap().display().to_string()).collect();
     v.sort();
     v
 }
@@ -212,7 +232,8 @@ fn simulate_writes_the_animation_and_the_report() {
         "1500",
     ]);
     assert!(ok, "{err}");
-    let frames_line = out.lines().find(|l| l.starts_with("stopped at") || l.starts_with("simulated the whole")).unwrap();
+    let frames_line =
+        out.lines().find(|l| l.starts_with("stopped at") || l.starts_with("simulated the whole")).unwrap();
     let page = std::fs::read_to_string(&html).unwrap();
     let n = frames(&page);
     assert!(out.contains(&format!("animation: {} ({n} frames)", html.display())), "{out}");
@@ -239,10 +260,19 @@ fn bad_view_input_is_named_and_nothing_is_written() {
     let (mp4, missing) = (dir.join("walk.mp4"), dir.join("none/walk.html"));
     let s = |p: &Path| p.to_str().unwrap().to_string();
     let cases: [(Vec<String>, String); 4] = [
-        (vec!["--animate".into(), s(&html), "--report".into(), s(&under_file)], format!("{} is not a folder", file.display())),
+        (
+            vec!["--animate".into(), s(&html), "--report".into(), s(&under_file)],
+            format!("{} is not a folder", file.display()),
+        ),
         (vec!["--animate".into(), s(&mp4)], "FILE.html or FILE.gif".into()),
-        (vec!["--report".into(), s(&dir.join("r")), "--animate".into(), s(&missing)], "does not exist".into()),
-        (vec!["--animate".into(), s(&html), "--grf-scale".into(), "0".into()], "--grf-scale 0 is outside its valid range [10, 1e6]".into()),
+        (
+            vec!["--report".into(), s(&dir.join("r")), "--animate".into(), s(&missing)],
+            "does not exist".into(),
+        ),
+        (
+            vec!["--animate".into(), s(&html), "--grf-scale".into(), "0".into()],
+            "--grf-scale 0 is outside its valid range [10, 1e6]".into(),
+        ),
     ];
     let t = trial();
     for verb in ["simulate", "seven-link"] {

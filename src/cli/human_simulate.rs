@@ -172,7 +172,10 @@ fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> Vec<S
         Moments::Plates => "inverse dynamics with the plates",
         Moments::Kinematic => "inverse dynamics from kinematics alone",
     };
-    out.push(format!("moments: {moments}, linear between frames; the trial's phases ({} changes)", sim.phase_changes));
+    out.push(format!(
+        "moments: {moments}, linear between frames; the trial's phases ({} changes)",
+        sim.phase_changes
+    ));
     out.push(format!("tracking: {}", tracking_line(&s.tracking)));
     out.push(format!(
         "dop853 at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
@@ -184,15 +187,15 @@ fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> Vec<S
     let last = sim.samples.last().map_or(sim.start, |x| x.time);
     match &sim.stopped {
         None => out.push(format!("simulated the whole gait cycle ({} frames)", sim.samples.len())),
-        Some(why) => out.push(format!("stopped at {last:.3} s ({:.0} % of the cycle): {why}", sim.percent(last))),
+        Some(why) => {
+            out.push(format!("stopped at {last:.3} s ({:.0} % of the cycle): {why}", sim.percent(last)))
+        }
     }
     let limit = s.departure.to_degrees();
     match &sim.departure {
         Some(d) => out.push(format!(
             "left the measured motion by {limit} deg: {} at {:.3} s ({:.1} % of the cycle)",
-            d.joint,
-            d.time,
-            d.percent
+            d.joint, d.time, d.percent
         )),
         None => out.push(format!("every joint stayed within {limit} deg of the measured angle")),
     }
@@ -210,9 +213,9 @@ fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> Vec<S
         ));
     }
     match sim.unphysical_contacts() {
-        (None, _) => {
-            out.push("contacts physical at every frame (normal forces positive, inside the friction cone)".into())
-        }
+        (None, _) => out.push(
+            "contacts physical at every frame (normal forces positive, inside the friction cone)".into(),
+        ),
         (Some(first), n) => out.push(format!(
             "contacts not physical at {n} of {} frames, first at {:.3} s ({})",
             sim.samples.len(),

@@ -33,7 +33,10 @@ impl ViewArgs {
     /// Check every target and the scale before any work.
     pub fn check(&self) -> Result<()> {
         if !(self.grf_scale.is_finite() && (10.0..=1e6).contains(&self.grf_scale)) {
-            bail!("--grf-scale {} is outside its valid range [10, 1e6] N per m", ambler::io::shortest(self.grf_scale));
+            bail!(
+                "--grf-scale {} is outside its valid range [10, 1e6] N per m",
+                ambler::io::shortest(self.grf_scale)
+            );
         }
         if let Some(p) = &self.animate {
             let ext = p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
@@ -80,7 +83,8 @@ impl ViewArgs {
                 .section(Section::new("The run", run))
                 .section(Section::new("Walking", about).animation(anim.clone()))
                 .section(figs);
-            std::fs::create_dir_all(dir).with_context(|| format!("cannot create the folder {}", dir.display()))?;
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("cannot create the folder {}", dir.display()))?;
             let page = dir.join("index.html");
             report.save(&page)?;
             if !quiet {

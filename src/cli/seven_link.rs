@@ -146,7 +146,8 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
     let mut sl = SevenLink::new(&body)?;
     let fit = if a.no_fit { None } else { fit_feet(&mut sl, &mut motion) };
     let w = sl.weight();
-    say!(t, 
+    say!(
+        t,
         "seven-link model ({}): {:.2} kg, upper body {:.2} kg; 8 sole spheres, k {} N/m, c {} N s/m, mu {}",
         a.body,
         sl.mass(),
@@ -155,7 +156,8 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         body.contact.damping,
         body.contact.friction
     );
-    say!(t, 
+    say!(
+        t,
         "trial {}: stride {} from the right foot strike at {:.3} s, {:.3} s long",
         a.trial.display(),
         a.stride,
@@ -166,7 +168,8 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         motion.events.iter().map(|(n, t)| format!("{n} {:.0} %", pct(*t, motion.period))).collect();
     say!(t, "  events: {}", ev.join(", "));
     match fit {
-        Some(f) => say!(t, 
+        Some(f) => say!(
+            t,
             "  feet fitted to the stride: ankle offsets {:.2} and {:.2} deg, soles shifted {:.1} and {:.1} mm (left, right)",
             f.ankle_offset[0].to_degrees(),
             f.ankle_offset[1].to_degrees(),
@@ -197,7 +200,8 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         let share = |f: &dyn Fn(&Sample) -> [f64; 6]| {
             tracked.samples.iter().flat_map(f).map(|x| x * x).sum::<f64>().sqrt()
         };
-        say!(t, 
+        say!(
+            t,
             "  largest joint tracking error {:.2} deg; feedback {:.1} % of the joint torques (RMS)",
             err.to_degrees(),
             100.0 * share(&|s| s.feedback) / share(&|s| s.torque)
@@ -243,7 +247,8 @@ fn describe(o: &Options) -> String {
 
 fn summarise(t: &mut Vec<String>, r: &Run, motion: &GaitMotion, w: f64) {
     let p = motion.period;
-    say!(t, 
+    say!(
+        t,
         "  {} steps ({} rejected), {} right-hand sides",
         r.stats.accepted,
         r.stats.rejected,
@@ -251,7 +256,8 @@ fn summarise(t: &mut Vec<String>, r: &Run, motion: &GaitMotion, w: f64) {
     );
     for (foot, name) in [(1, "right"), (0, "left")] {
         match humps(&r.samples, foot, w) {
-            Some(h) => say!(t, 
+            Some(h) => say!(
+                t,
                 "  {name} foot vertical force [BW]: max {:.3} at {:.0} %, min {:.3} at {:.0} %, max {:.3} at {:.0} %",
                 h.first_max.1,
                 pct(h.first_max.0, p),
@@ -267,7 +273,14 @@ fn summarise(t: &mut Vec<String>, r: &Run, motion: &GaitMotion, w: f64) {
     let ys: Vec<f64> = r.samples.iter().map(|s| s.com[1]).collect();
     let (lo, hi) = ys.iter().fold((f64::MAX, f64::MIN), |(a, b), &y| (a.min(y), b.max(y)));
     let at: Vec<String> = arcs.iter().map(|(t, _)| format!("{:.0} %", pct(*t, p))).collect();
-    say!(t, "  mass centre: {} arcs (tops at {}), height {:.3} to {:.3} m", arcs.len(), at.join(", "), lo, hi);
+    say!(
+        t,
+        "  mass centre: {} arcs (tops at {}), height {:.3} to {:.3} m",
+        arcs.len(),
+        at.join(", "),
+        lo,
+        hi
+    );
     let last = r.samples.last().map_or(0.0, |s| s.com[0] - r.samples[0].com[0]);
     say!(t, "  walked {:.3} m, {:.3} m/s", last, last / r.samples.last().map_or(1.0, |s| s.t));
     let names = ["hip", "knee", "ankle"];
@@ -315,7 +328,8 @@ fn kc_table(t: &mut Vec<String>, base: &SevenLink, motion: &GaitMotion, opts: Op
             let top = r.samples.iter().map(|s| s.vertical() / w).fold(0.0, f64::max);
             let rms = plate_rms_bw(&r.samples, motion, w);
             match humps(&r.samples, 1, w) {
-                Some(h) => say!(t, 
+                Some(h) => say!(
+                    t,
                     "  {k:<9} {c:<9}  {:>9.3}  {:>7.3}  {:>10.3}  {top:>7.3}  {rms:>10.3}",
                     h.first_max.1,
                     h.minimum.1,

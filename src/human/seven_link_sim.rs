@@ -21,16 +21,17 @@ use crate::mech::multibody::{
 use crate::num::{Integrator, NumError, OdeSystem, Options, Stats};
 use std::cell::RefCell;
 
-/// Scratch space of one model, allocated once.
+/// Scratch space of one model, allocated once: kinematics, the spheres' forces on the bodies,
+/// and each sphere's contact.
 #[derive(Debug, Clone)]
-struct Workspace {
-    data: Data<f64>,
-    f_ext: Vec<Force<f64>>,
-    contacts: Vec<SphereContact<f64>>,
+pub struct Workspace {
+    pub data: Data<f64>,
+    pub f_ext: Vec<Force<f64>>,
+    pub contacts: Vec<SphereContact<f64>>,
 }
 
 impl Workspace {
-    fn new(sl: &SevenLink) -> Workspace {
+    pub fn new(sl: &SevenLink) -> Workspace {
         Workspace {
             data: Data::new(&sl.model),
             f_ext: vec![Force::zero(); sl.model.nb()],

@@ -7,14 +7,14 @@
 //! grey and wider, under the simulated one in blue; the forces likewise (purple under
 //! vermillion), and the legend in every frame says so, with the force scale.
 
-use super::human_poses::{SevenLinkScratch, load_arrow, nine_segment_figure, seven_link_figure};
+use super::human_poses::{load_arrow, nine_segment_figure, seven_link_figure};
 use super::human_scene::{MEASURED, SIMULATED, SceneFrame, body_animation};
 use crate::human::error::Result;
 use crate::human::inverse::plate_wrench;
 use crate::human::nine_segment::{FootLoad, NineSegment};
-use crate::human::simulate::Simulation;
 use crate::human::seven_link::SevenLink;
-use crate::human::seven_link_sim::Sample;
+use crate::human::seven_link_sim::{Sample, Workspace};
+use crate::human::simulate::Simulation;
 use crate::human::trial_motion::TrialMotion;
 use crate::viz::Animation;
 
@@ -57,7 +57,11 @@ pub fn nine_segment_animation(
             time: s.time,
             step: changes,
             bodies: vec![(measured, MEASURED), (simulated, SIMULATED)],
-            notes: vec![format!("{:.0} % of the gait cycle, feet {} (left-right)", sim.percent(s.time), s.phase.label())],
+            notes: vec![format!(
+                "{:.0} % of the gait cycle, feet {} (left-right)",
+                sim.percent(s.time),
+                s.phase.label()
+            )],
         });
     }
     let dt = if sim.samples.len() > 1 { sim.samples[1].time - sim.samples[0].time } else { 0.0 };
@@ -84,7 +88,7 @@ pub fn seven_link_animation(
     every: usize,
 ) -> Result<Animation> {
     let every = every.max(1);
-    let mut ws = SevenLinkScratch::new(sl);
+    let mut ws = Workspace::new(sl);
     let mut frames = Vec::with_capacity(shown.len() / every + 1);
     for (k, s) in shown.iter().enumerate().step_by(every) {
         let mut bodies = Vec::with_capacity(2);
@@ -106,6 +110,10 @@ pub fn seven_link_animation(
     };
     legend.push("circles: sole spheres; thin arrows: each sphere's spring-damper force".into());
     legend.push(scale_line(scale));
-    let title = if reference.is_some() { "Seven-link model: measured and tracked" } else { "Seven-link model on the measured stride" };
+    let title = if reference.is_some() {
+        "Seven-link model: measured and tracked"
+    } else {
+        "Seven-link model on the measured stride"
+    };
     Ok(body_animation(title, &frames, scale, real_time(dt), &legend))
 }

@@ -17,9 +17,9 @@ use super::human_scene::{AppliedForce, BodyFigure, P2};
 use crate::human::error::Result;
 use crate::human::nine_segment::{FootLoad, NineSegment, Phase};
 use crate::human::seven_link::{NQ, SevenLink};
-use crate::mech::multibody::spatial::Force;
+use crate::human::seven_link_sim::Workspace;
 use crate::mech::multibody::{
-    Constraint, Data, SphereContact, compliant_forces, contact_point, forward_kinematics, point_position,
+    Constraint, compliant_forces, contact_point, forward_kinematics, point_position,
 };
 
 fn p2(p: [f64; 3]) -> P2 {
@@ -28,7 +28,8 @@ fn p2(p: [f64; 3]) -> P2 {
 
 /// A foot's ground reaction at its centre of pressure, if it pushes on the ground.
 pub fn load_arrow(l: &FootLoad) -> Option<AppliedForce> {
-    (l.force[1] > 0.0 && l.cop.is_finite()).then_some(AppliedForce { at: (l.cop, 0.0), force: (l.force[0], l.force[1]) })
+    (l.force[1] > 0.0 && l.cop.is_finite())
+        .then_some(AppliedForce { at: (l.cop, 0.0), force: (l.force[0], l.force[1]) })
 }
 
 /// The nine-segment model at `q`, its contacts held as `phase` holds them (none without a
@@ -64,7 +65,14 @@ pub fn nine_segment_figure(
         let ball = at(leg.toes, [0.0; 3]);
         let heel = p2(contact_point(m, d, leg.heel));
         let toe = p2(contact_point(m, d, leg.toe_tip));
-        fig.segments.extend([(hip, knee), (knee, ankle), (ankle, heel), (heel, ball), (ankle, ball), (ball, toe)]);
+        fig.segments.extend([
+            (hip, knee),
+            (knee, ankle),
+            (ankle, heel),
+            (heel, ball),
+            (ankle, ball),
+            (ball, toe),
+        ]);
         fig.joints.extend([knee, ankle, ball]);
         for k in [leg.heel, leg.ball, leg.toe_tip] {
             fig.contacts.push((p2(contact_point(m, d, k)), held.contains(&k)));
@@ -74,26 +82,13 @@ pub fn nine_segment_figure(
     Ok(fig)
 }
 
-/// Workspace of [`seven_link_figure`], allocated once per model.
-#[derive(Debug, Clone)]
-pub struct SevenLinkScratch {
-    data: Data<f64>,
-    f_ext: Vec<Force<f64>>,
-    contacts: Vec<SphereContact<f64>>,
-}
-
-impl SevenLinkScratch {
-    pub fn new(sl: &SevenLink) -> SevenLinkScratch {
-        SevenLinkScratch {
-            data: Data::new(&sl.model),
-            f_ext: vec![Force::zero(); sl.model.nb()],
-            contacts: vec![SphereContact::zero(); sl.spheres.len()],
-        }
-    }
-}
-
 /// The seven-link model at `(q, v)` with its spring-damper contact forces.
-pub fn seven_link_figure(sl: &SevenLink, ws: &mut SevenLinkScratch, q: &[f64; NQ], v: &[f64; NQ]) -> Result<BodyFigure> {
+pub fn seven_link_figure(
+    sl: &SevenLink,
+    ws: &mut Workspace,
+    q: &[f64; NQ],
+    v: &[f64; NQ],
+) -> Result<BodyFigure> {
     forward_kinematics(&sl.model, &mut ws.data, q, v)?;
     compliant_forces(&ws.data, &sl.spheres, &sl.ground, &mut ws.contacts, &mut ws.f_ext);
     let d = &ws.data;

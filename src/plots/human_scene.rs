@@ -69,7 +69,11 @@ pub fn arrow(f: &AppliedForce, scale: f64, width: f64, color: usize) -> Vec<Shap
     vec![
         Shape::Line { a: f.at, b: base, width, color },
         Shape::Polygon {
-            points: vec![tip, (base.0 - half * uy, base.1 + half * ux), (base.0 + half * uy, base.1 - half * ux)],
+            points: vec![
+                tip,
+                (base.0 - half * uy, base.1 + half * ux),
+                (base.0 + half * uy, base.1 - half * ux),
+            ],
             fill_color: color,
         },
     ]
@@ -123,7 +127,13 @@ pub struct SceneFrame {
 /// The animation of `frames` on the ground `y = 0`, at `fps` frames a second of playback, the
 /// forces at `scale` \[N/m\]; `legend` lines (what each colour is, the force scale) are drawn
 /// above the bodies in every frame, then the frame's notes.
-pub fn body_animation(title: &str, frames: &[SceneFrame], scale: f64, fps: f64, legend: &[String]) -> Animation {
+pub fn body_animation(
+    title: &str,
+    frames: &[SceneFrame],
+    scale: f64,
+    fps: f64,
+    legend: &[String],
+) -> Animation {
     let mut anim = Animation::new(title);
     anim.fps = fps;
     anim.width = 800;

@@ -23,8 +23,10 @@ pub use design::{pareto_figure, search_figure};
 pub use eigen::eigenvalue_figure;
 pub use gait_report::{SideBand, cycle_panel, side_colour};
 pub use human_animation::{nine_segment_animation, seven_link_animation};
-pub use human_poses::{SevenLinkScratch, load_arrow, nine_segment_figure, seven_link_figure};
-pub use human_scene::{AppliedForce, BodyFigure, MEASURED, SIMULATED, SceneFrame, Style, arrow, body_animation};
+pub use human_poses::{load_arrow, nine_segment_figure, seven_link_figure};
+pub use human_scene::{
+    AppliedForce, BodyFigure, MEASURED, SIMULATED, SceneFrame, Style, arrow, body_animation,
+};
 pub use stability::{STABLE_BANDS, stability_figure};
 pub use terrain::{metastable_map, mfpt_figure, survival_figure};
 pub use timeline::{Timeline, timeline};
