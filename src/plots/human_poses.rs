@@ -82,7 +82,8 @@ pub fn nine_segment_figure(
     Ok(fig)
 }
 
-/// The seven-link model at `(q, v)` with its spring-damper contact forces.
+/// The seven-link model at `(q, v)` with its spring-damper contact forces (computed in `ws`,
+/// the model's workspace).
 pub fn seven_link_figure(
     sl: &SevenLink,
     ws: &mut Workspace,
