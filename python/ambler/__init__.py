@@ -20,10 +20,12 @@ import numpy as np
 from . import _ambler
 from ._errors import AmblerError, ComputationError, ParameterError, TrialFileError, WalkerFileError
 from .gait import Band, GaitSide, GaitTrial, gait_trial
-from .human import HumanInverse, human_inverse
+from .human import HumanInverse, HumanSimulation, SevenLink, SevenLinkRun, human_inverse, human_simulate, seven_link
+from .vision import AngleTrack, MarkerTrack, TrackComparison, Tracking, track
 
 __all__ = [
     "AmblerError",
+    "AngleTrack",
     "Band",
     "Basin",
     "Bifurcation",
@@ -34,16 +36,25 @@ __all__ = [
     "GaitSide",
     "GaitTrial",
     "HumanInverse",
+    "HumanSimulation",
+    "MarkerTrack",
     "Param",
     "ParameterError",
+    "SevenLink",
+    "SevenLinkRun",
     "Sweep",
+    "TrackComparison",
+    "Tracking",
     "TrialFileError",
     "Walk",
     "Walker",
     "WalkerFileError",
     "gait_trial",
     "human_inverse",
+    "human_simulate",
     "models",
+    "seven_link",
+    "track",
 ]
 __version__ = _ambler.__version__
 

@@ -17,6 +17,40 @@ def gait_trial(
     joint_centres: str = "markers",
 ) -> dict[str, Any]: ...
 def human_inverse(file: str, body: str | None = None) -> dict[str, Any]: ...
+def human_simulate(
+    file: str,
+    body: str | None = None,
+    track: str = "none",
+    kp: float | None = None,
+    kd: float | None = None,
+    moments: str = "plates",
+    gravity: float | None = None,
+    stride: int = 1,
+    tol: float = 1e-8,
+) -> dict[str, Any]: ...
+def seven_link(
+    trial: str,
+    body: str = "table3",
+    stride: int = 1,
+    strides: int = 1,
+    integrator: str = "dop853",
+    dt: float = 1e-4,
+    tol: float = 1e-8,
+    k: float | None = None,
+    c: float | None = None,
+    fit: bool = True,
+    tracked: bool = False,
+    kp: float = 2000.0,
+    kd: float = 60.0,
+) -> dict[str, Any]: ...
+def track(
+    frames: str,
+    markers: str,
+    fps: float | None = None,
+    fill: str | None = None,
+    compare: str | None = None,
+    set: list[str] = ...,
+) -> dict[str, Any]: ...
 
 class Walker:
     def __init__(

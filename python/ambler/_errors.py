@@ -15,8 +15,8 @@ class WalkerFileError(ParameterError):
 
 
 class TrialFileError(ParameterError):
-    """A motion-capture file (C3D, GaitAnalysisToolKit text) that cannot be read or is
-    malformed: the message names the file and what is wrong."""
+    """A motion-capture file (C3D, GaitAnalysisToolKit text, a folder of frames, a GIF or a
+    video) that cannot be read or is malformed: the message names the file and what is wrong."""
 
 
 class ComputationError(AmblerError, RuntimeError):

@@ -1,12 +1,17 @@
-"""Basins of attraction on a Dask cluster (``dask.distributed``).
+"""Basins of attraction and bifurcation diagrams on a Dask cluster (``dask.distributed``).
 
-The grid's cells, in row-major order, are cut into ``tiles`` consecutive ranges; each tile is
-one task that classifies its cells with the same library code as ``ambler basin``. Cells are
-independent, so the assembled basin is the single-machine one bit for bit, whatever the number
-of workers or the order in which tiles finish. With ``directory``, each tile is written there
-as it finishes (``tile-NNNNNN.json``, whole or not at all), beside ``plan.json`` describing the
-run: running the same call again computes only the tiles that are missing, so a run that lost
-its workers or its client resumes where it stopped.
+The work is cut into tiles, one task each, that run the same library code as ``ambler basin``
+and ``ambler bifurcation``; the assembled result is the single-machine one bit for bit,
+whatever the number of workers or the order in which tiles finish. With ``directory``, each
+tile is written there as it finishes (``tile-NNNNNN.json``, whole or not at all), beside
+``plan.json`` describing the run: running the same call again computes only the tiles that
+are missing, so a run that lost its workers or its client resumes where it stopped.
+
+A basin's tiles are consecutive ranges of its cells (row-major), which are independent, so
+they run in parallel. A bifurcation diagram's tiles are consecutive ranges of its parameter
+values; each value walks from the attractor the value before it left, so each tile starts
+from the state its predecessor ends in, and the tiles run one after another (on whichever
+worker is free): the diagram gains resumption and remote workers, not parallel speed.
 
     from dask.distributed import Client
     client = Client("tcp://scheduler:8786")      # or Client(LocalCluster(n_workers=2))
@@ -25,16 +30,16 @@ import pathlib
 import tempfile
 from typing import Any, Mapping
 
-from . import Basin, ParameterError, Walker, _basin_args
+from . import Basin, Bifurcation, ParameterError, Walker, _basin_args, _number
 
-__all__ = ["basin", "tile_ranges"]
+__all__ = ["basin", "bifurcation", "tile_ranges"]
 
 
-def tile_ranges(cells: int, tiles: int) -> list[tuple[int, int]]:
-    """``[start, stop)`` of each of ``tiles`` consecutive tiles over ``cells`` cells (sizes
-    differ by at most one)."""
+def tile_ranges(cells: int, tiles: int, what: str = "cells") -> list[tuple[int, int]]:
+    """``[start, stop)`` of each of ``tiles`` consecutive tiles over ``cells`` items (cells,
+    or a diagram's ``what="values"``; sizes differ by at most one)."""
     if not (1 <= tiles <= max(cells, 1)):
-        raise ParameterError(f"tiles {tiles} is outside its valid range [1, {cells}] for {cells} cells")
+        raise ParameterError(f"tiles {tiles} is outside its valid range [1, {cells}] for {cells} {what}")
     return [(i * cells // tiles, (i + 1) * cells // tiles) for i in range(tiles)]
 
 
@@ -58,6 +63,53 @@ def _write_whole(path: pathlib.Path, text: str) -> None:
         raise
 
 
+class _TileStore:
+    """The tiles of one run kept in ``directory`` beside its ``plan.json`` (nothing is kept
+    without a directory): a directory holding another run's plan is refused, tiles found there
+    are the run's, and a tile is written whole or not at all."""
+
+    def __init__(self, directory: str | os.PathLike | None, plan: dict[str, Any], what: str):
+        self.folder = pathlib.Path(directory) if directory is not None else None
+        if self.folder is None:
+            return
+        self.folder.mkdir(parents=True, exist_ok=True)
+        plan_path = self.folder / "plan.json"
+        if plan_path.exists():
+            if json.loads(plan_path.read_text(encoding="utf-8")) != plan:
+                raise ParameterError(
+                    f"{self.folder} holds the tiles of another {what} (its plan.json differs); "
+                    "give an empty directory or the same walker, arguments and tiles"
+                )
+        else:
+            _write_whole(plan_path, json.dumps(plan, indent=1))
+
+    def _path(self, i: int) -> pathlib.Path:
+        assert self.folder is not None
+        return self.folder / f"tile-{i:06d}.json"
+
+    def done(self, count: int) -> dict[int, str]:
+        """The tiles of ``range(count)`` already written."""
+        if self.folder is None:
+            return {}
+        return {i: self._path(i).read_text(encoding="utf-8") for i in range(count) if self._path(i).exists()}
+
+    def save(self, i: int, text: str) -> None:
+        if self.folder is not None:
+            _write_whole(self._path(i), text)
+
+
+def _gather(store: _TileStore, futures: dict[Any, int], texts: dict[int, str], count: int) -> list[str]:
+    """Wait for the tiles' ``futures``, each written to ``store`` as it finishes, and return
+    every tile's text in order."""
+    from dask.distributed import as_completed
+
+    for f in as_completed(list(futures)):
+        i = futures[f]
+        texts[i] = f.result()
+        store.save(i, texts[i])
+    return [texts[i] for i in range(count)]
+
+
 def basin(
     client: Any,
     walker: Walker,
@@ -74,8 +126,6 @@ def basin(
     """:meth:`ambler.Walker.basin` with its cells computed as ``tiles`` tasks on the Dask
     ``client``'s cluster (default: about 1000 cells a tile), tiles written to ``directory``
     as they finish and read back from there when the run is repeated."""
-    from dask.distributed import as_completed
-
     args = _basin_args(x, y, grid, steps, at)
     nx, ny = args[2]
     cells = nx * ny
@@ -89,32 +139,64 @@ def basin(
         "at": args[4],
         "tiles": [list(r) for r in ranges],
     }
-    texts: dict[int, str] = {}
-    folder = pathlib.Path(directory) if directory is not None else None
-    if folder is not None:
-        folder.mkdir(parents=True, exist_ok=True)
-        plan_path = folder / "plan.json"
-        if plan_path.exists():
-            old = json.loads(plan_path.read_text(encoding="utf-8"))
-            if old != plan:
-                raise ParameterError(
-                    f"{folder} holds the tiles of another basin (its plan.json differs); "
-                    "give an empty directory or the same walker, slice, grid, steps and tiles"
-                )
-        else:
-            _write_whole(plan_path, json.dumps(plan, indent=1))
-        for i in range(len(ranges)):
-            p = folder / f"tile-{i:06d}.json"
-            if p.exists():
-                texts[i] = p.read_text(encoding="utf-8")
+    store = _TileStore(directory, plan, "basin")
+    texts = store.done(len(ranges))
     todo = [i for i in range(len(ranges)) if i not in texts]
     plan_data = walker._w.basin_plan(*args) if todo else None
     futures = {client.submit(_tile, walker, args, *ranges[i], plan_data, pure=False): i for i in todo}
-    for f in as_completed(list(futures)):
-        i = futures[f]
-        texts[i] = f.result()
-        if folder is not None:
-            _write_whole(folder / f"tile-{i:06d}.json", texts[i])
-    ordered = [texts[i] for i in range(len(ranges))]
+    ordered = _gather(store, futures, texts, len(ranges))
     return Basin(walker._w.basin(*args, None, ordered, figures))
 
+
+def _part(walker: Walker, param: str, transient: int, keep: int, values: list[float], before: Any) -> str:
+    """One task of a diagram: ``values`` walked from the attractor the tile before left
+    (``before``: that tile's text, or the gait's state for the first tile); runs on a worker."""
+    start = json.loads(before)["attractor"] if isinstance(before, str) else before
+    return walker._w.bifurcation_part(param, transient, keep, values, start)
+
+
+def bifurcation(
+    client: Any,
+    walker: Walker,
+    param: str,
+    from_: float | str,
+    to: float | str,
+    *,
+    points: int = 101,
+    transient: int = 200,
+    keep: int = 32,
+    log: bool = False,
+    tiles: int | None = None,
+    directory: str | os.PathLike | None = None,
+    figures: bool = True,
+) -> Bifurcation:
+    """:meth:`ambler.Walker.bifurcation` with its values walked as ``tiles`` tasks on the Dask
+    ``client``'s cluster (default: about 10 values a tile), each from the attractor the tile
+    before it left, tiles written to ``directory`` as they finish and read back from there
+    when the run is repeated."""
+    args = (param, _number(from_), _number(to), bool(log), int(points), int(transient), int(keep))
+    gait, start, values = walker._w.bifurcation_plan(*args)
+    ranges = tile_ranges(len(values), tiles if tiles is not None else max(1, -(-len(values) // 10)), "values")
+    plan = {
+        "walker": walker.cli_args,
+        "param": param,
+        "from": args[1],
+        "to": args[2],
+        "log": args[3],
+        "points": args[4],
+        "transient": args[5],
+        "keep": args[6],
+        "tiles": [list(r) for r in ranges],
+    }
+    store = _TileStore(directory, plan, "bifurcation diagram")
+    texts = store.done(len(ranges))
+    futures: dict[Any, int] = {}
+    before: Any = start
+    for i, (a, b) in enumerate(ranges):
+        if i in texts:
+            before = texts[i]
+            continue
+        before = client.submit(_part, walker, param, args[5], args[6], values[a:b], before, pure=False)
+        futures[before] = i
+    ordered = _gather(store, futures, texts, len(ranges))
+    return Bifurcation(walker._w.bifurcation(*args, figures, ordered))

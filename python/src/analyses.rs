@@ -5,9 +5,9 @@ use crate::Walker;
 use crate::convert::{complex, complex_rows, matrix, vector};
 use crate::errors::{computation, from_ambler, parameter};
 use ambler::gait::{
-    Axis, BasinSpec, Cell, CellOutcome, ContinuationOptions, DiagramOptions, Gait, Scale,
-    basin as basin_cells_of, bifurcation_diagram, classify, continue_gaits, find_gaits, gait_attractors,
-    spectral_radius,
+    Axis, BasinSpec, Cell, CellOutcome, ContinuationOptions, DiagramColumn, DiagramOptions, Gait, Scale,
+    basin as basin_cells_of, bifurcation_diagram, classify, continue_gaits, diagram_part, find_gaits,
+    gait_attractors, spectral_radius,
 };
 use ambler::gait::{StrideMap, collision_loss};
 use ambler::hybrid::{simulate as walk, switch_loss};
@@ -472,15 +472,28 @@ fn spaced(a: f64, b: f64, n: usize, log: bool) -> Vec<f64> {
         .collect()
 }
 
-pub fn bifurcation<'py>(
-    py: Python<'py>,
-    me: &Walker,
-    param: &str,
-    range: (&str, &str),
-    log: bool,
-    (points, transient, keep): (usize, usize, usize),
-    figures: bool,
-) -> PyResult<Bound<'py, PyDict>> {
+/// A diagram's range and sizes as the command line gives them.
+pub struct DiagramArgs<'a> {
+    pub param: &'a str,
+    pub range: (&'a str, &'a str),
+    pub log: bool,
+    pub points: usize,
+    pub transient: usize,
+    pub keep: usize,
+}
+
+/// The gait search's part of a diagram, done once for all its parts: the gait walked from,
+/// its start-of-step state, and the parameter values.
+pub type DiagramPlan = (String, Vec<f64>, Vec<f64>);
+
+/// The diagram's options, the label of its parameter, and its plan (the gait search's result).
+fn diagram_setup<const N: usize, M: W<N> + Sync>(
+    py: Python<'_>,
+    w: &M,
+    options: Options,
+    a: &DiagramArgs,
+) -> PyResult<(DiagramOptions, String, DiagramPlan)> {
+    let (points, transient, keep) = (a.points, a.transient, a.keep);
     if !(2..=100_000).contains(&points) {
         return Err(parameter(format!("points {points} is outside its valid range [2, 100000]")));
     }
@@ -490,39 +503,133 @@ pub fn bifurcation<'py>(
     if transient > 1_000_000 {
         return Err(parameter(format!("transient {transient} is outside its valid range [0, 1000000]")));
     }
+    let param = a.param;
+    let (from, to, label) = parse_range(w, param, a.range, a.log)?;
+    let w0 = w.with_param(param, from).map_err(from_ambler)?;
+    let search = py.detach(|| find_gaits(&w0, options));
+    let Some(gait) = search.gaits.iter().find(|g| g.stable).or(search.gaits.first()) else {
+        return Err(computation(format!(
+            "no gait of {} at {param} = {from} to start walking from{}",
+            w.name(),
+            search.failures.first().map(|f| format!(" ({f})")).unwrap_or_default()
+        )));
+    };
+    let opts = DiagramOptions {
+        param: param.into(),
+        values: spaced(from, to, points, a.log),
+        transient,
+        keep,
+        integrator: options,
+    };
+    let plan = (gait.name.clone(), gait.fixed_point.state.to_vec(), opts.values.clone());
+    Ok((opts, label, plan))
+}
+
+pub fn bifurcation_plan(py: Python<'_>, me: &Walker, a: &DiagramArgs) -> PyResult<DiagramPlan> {
+    with_walker!(&me.walker, w => Ok(diagram_setup(py, w, me.options, a)?.2))
+}
+
+/// A diagram's column as JSON: value, kept states, failure, period.
+fn column_json<const N: usize>(c: &DiagramColumn<N>) -> serde_json::Value {
+    serde_json::json!({
+        "value": c.value,
+        "kept": c.kept.iter().map(|x| x.to_vec()).collect::<Vec<_>>(),
+        "failure": c.failure,
+        "period": c.period,
+    })
+}
+
+/// A column back from [`column_json`].
+fn column_from_json<const N: usize>(v: &serde_json::Value) -> Result<DiagramColumn<N>, String> {
+    let value = v["value"].as_f64().ok_or("no value")?;
+    let kept = v["kept"]
+        .as_array()
+        .ok_or("no kept states")?
+        .iter()
+        .map(|x| {
+            let x: Vec<f64> = serde_json::from_value(x.clone()).map_err(|e| e.to_string())?;
+            <[f64; N]>::try_from(x.as_slice()).map_err(|_| format!("a kept state has {} values, not {N}", x.len()))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let failure = serde_json::from_value(v["failure"].clone()).map_err(|e| e.to_string())?;
+    let period = serde_json::from_value(v["period"].clone()).map_err(|e| e.to_string())?;
+    Ok(DiagramColumn { value, kept, failure, period })
+}
+
+/// The columns of `values` (consecutive values of the diagram) walked from `start`, as JSON
+/// text `{"columns": [...], "attractor": [...]}`: the attractor is the state the next part
+/// starts from.
+pub fn bifurcation_part(
+    py: Python<'_>,
+    me: &Walker,
+    param: &str,
+    (transient, keep): (usize, usize),
+    values: Vec<f64>,
+    start: Vec<f64>,
+) -> PyResult<String> {
     with_walker!(&me.walker, w => {
-        let (from, to, label) = parse_range(w, param, range, log)?;
-        let w0 = w.with_param(param, from).map_err(from_ambler)?;
-        let search = py.detach(|| find_gaits(&w0, me.options));
-        let Some(gait) = search.gaits.iter().find(|g| g.stable).or(search.gaits.first()) else {
-            return Err(computation(format!(
-                "no gait of {} at {param} = {from} to start walking from{}",
-                w.name(),
-                search.failures.first().map(|f| format!(" ({f})")).unwrap_or_default()
-            )));
-        };
-        let opts = DiagramOptions { param: param.into(), values: spaced(from, to, points, log), transient, keep, integrator: me.options };
-        let (cols, figs) = py.detach(|| {
-            let cols = bifurcation_diagram(w, &gait.fixed_point.state, &opts);
-            let figs: Vec<(String, String)> = match (&cols, figures) {
-                (Ok(cols), true) => {
-                    let (names, units) = (w.state_names(), w.state_units());
-                    (0..names.len())
-                        .filter(|&i| units[i] == "rad")
-                        .map(|i| {
-                            let state = format!("{} [{}]", names[i], units[i]);
-                            (format!("diagram-{}", names[i]), diagram_figure(w.name(), &label, &state, i, cols).to_svg())
-                        })
-                        .collect()
-                }
-                _ => Vec::new(),
-            };
-            (cols, figs)
+        let start = start.as_slice().try_into().map_err(|_| {
+            parameter(format!("a diagram part's start has {} values; the walker has {}", start.len(), w.state_names().len()))
+        })?;
+        let opts = DiagramOptions { param: param.into(), values: Vec::new(), transient, keep, integrator: me.options };
+        let (cols, attractor) = py.detach(|| diagram_part(w, &start, &opts, &values)).map_err(from_ambler)?;
+        let text = serde_json::json!({
+            "columns": cols.iter().map(column_json).collect::<Vec<_>>(),
+            "attractor": attractor.to_vec(),
         });
-        let cols = cols.map_err(from_ambler)?;
+        Ok(text.to_string())
+    })
+}
+
+pub fn bifurcation<'py>(
+    py: Python<'py>,
+    me: &Walker,
+    a: &DiagramArgs,
+    parts: Option<Vec<String>>,
+    figures: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    with_walker!(&me.walker, w => {
+        let (opts, label, (gait, start, _)) = diagram_setup(py, w, me.options, a)?;
+        let start = start.as_slice().try_into().expect("the gait's state has the walker's size");
+        let cols = match parts {
+            None => py.detach(|| bifurcation_diagram(w, &start, &opts)).map_err(from_ambler)?,
+            Some(texts) => {
+                let mut cols = Vec::with_capacity(opts.values.len());
+                for (k, t) in texts.iter().enumerate() {
+                    let bad = |e: String| parameter(format!("part {k} is not a part of a bifurcation diagram: {e}"));
+                    let v: serde_json::Value = serde_json::from_str(t).map_err(|e| bad(e.to_string()))?;
+                    for c in v["columns"].as_array().ok_or_else(|| bad("no columns".into()))? {
+                        cols.push(column_from_json(c).map_err(bad)?);
+                    }
+                }
+                let values: Vec<f64> = cols.iter().map(|c| c.value).collect();
+                if values != opts.values {
+                    return Err(parameter(format!(
+                        "the parts hold {} values; the diagram has {} (or they are not its values in order)",
+                        values.len(),
+                        opts.values.len()
+                    )));
+                }
+                cols
+            }
+        };
+        let figs: Vec<(String, String)> = if figures {
+            py.detach(|| {
+                let (names, units) = (w.state_names(), w.state_units());
+                (0..names.len())
+                    .filter(|&i| units[i] == "rad")
+                    .map(|i| {
+                        let state = format!("{} [{}]", names[i], units[i]);
+                        (format!("diagram-{}", names[i]), diagram_figure(w.name(), &label, &state, i, &cols).to_svg())
+                    })
+                    .collect()
+            })
+        } else {
+            Vec::new()
+        };
         let out = PyDict::new(py);
-        out.set_item("param", param)?;
-        out.set_item("gait", &gait.name)?;
+        out.set_item("param", a.param)?;
+        out.set_item("gait", &gait)?;
         out.set_item("values", vector(py, &opts.values))?;
         let kept = PyList::empty(py);
         for c in &cols {

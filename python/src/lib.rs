@@ -8,6 +8,7 @@ mod convert;
 mod errors;
 mod gait;
 mod human;
+mod track;
 
 use ambler::num::{Method, Options};
 use ambler::walkers::{AnyWalker, Walker as _};
@@ -177,7 +178,9 @@ impl Walker {
         analyses::sweep(py, self, param, (from_, to), log, max_period, figures)
     }
 
-    #[pyo3(signature = (param, from_, to, log, points, transient, keep, figures))]
+    /// The brute-force bifurcation diagram, computed here, or assembled from `parts` (the JSON
+    /// texts of consecutive parts from `bifurcation_part`, in order) when given.
+    #[pyo3(signature = (param, from_, to, log, points, transient, keep, figures, parts = None))]
     #[allow(clippy::too_many_arguments)]
     fn bifurcation<'py>(
         &self,
@@ -190,8 +193,42 @@ impl Walker {
         transient: usize,
         keep: usize,
         figures: bool,
+        parts: Option<Vec<String>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        analyses::bifurcation(py, self, param, (from_, to), log, (points, transient, keep), figures)
+        let a = analyses::DiagramArgs { param, range: (from_, to), log, points, transient, keep };
+        analyses::bifurcation(py, self, &a, parts, figures)
+    }
+
+    /// The gait walked from, its state and the parameter values of a bifurcation diagram: the
+    /// gait search's part of it, done once for all its parts.
+    #[allow(clippy::too_many_arguments)]
+    fn bifurcation_plan(
+        &self,
+        py: Python<'_>,
+        param: &str,
+        from_: &str,
+        to: &str,
+        log: bool,
+        points: usize,
+        transient: usize,
+        keep: usize,
+    ) -> PyResult<analyses::DiagramPlan> {
+        let a = analyses::DiagramArgs { param, range: (from_, to), log, points, transient, keep };
+        analyses::bifurcation_plan(py, self, &a)
+    }
+
+    /// Consecutive values of a bifurcation diagram walked from `start` (the attractor the
+    /// values before them left), as JSON text with the attractor the next part starts from.
+    fn bifurcation_part(
+        &self,
+        py: Python<'_>,
+        param: &str,
+        transient: usize,
+        keep: usize,
+        values: Vec<f64>,
+        start: Vec<f64>,
+    ) -> PyResult<String> {
+        analyses::bifurcation_part(py, self, param, (transient, keep), values, start)
     }
 
     /// The cells `start..stop` of a basin (row-major, x fastest) as JSON text, classified on
@@ -293,6 +330,9 @@ fn _ambler(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(models, m)?)?;
     m.add_function(wrap_pyfunction!(gait::gait_trial, m)?)?;
     m.add_function(wrap_pyfunction!(human::human_inverse, m)?)?;
+    m.add_function(wrap_pyfunction!(human::human_simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(human::seven_link, m)?)?;
+    m.add_function(wrap_pyfunction!(track::track, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

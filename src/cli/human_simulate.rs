@@ -3,14 +3,8 @@
 
 use super::output::{check_targets, write_atomic};
 use super::plot::write_figures;
-use ambler::biomech::io::C3d;
-use ambler::human::body::HumanBody;
-use ambler::human::inverse::whole_body_inverse;
-use ambler::human::nine_segment::NineSegment;
-use ambler::human::simulate::{
-    DRIVEN, DRIVEN_NAMES, Moments, Simulation, SimulationSettings, Tracking, simulate,
-};
-use ambler::human::trial_motion::{default_settings, trial_motion};
+use ambler::human::simulate::{DRIVEN, DRIVEN_NAMES, Moments, Simulation, Tracking};
+use ambler::human::simulate_request::{SimulateRequest, simulate_trial};
 use ambler::viz::plot::Figure;
 use anyhow::{Result, bail};
 use clap::Args;
@@ -57,24 +51,20 @@ pub struct HumanSimulateArgs {
     pub json: bool,
 }
 
-fn tracking(a: &HumanSimulateArgs) -> Result<Tracking> {
-    let gain = |v: Option<f64>, default: f64, flag: &str| -> Result<f64> {
-        let g = v.unwrap_or(default);
-        if !(g.is_finite() && (0.0..=1e7).contains(&g)) {
-            bail!("--{flag} {} is outside its valid range [0, 1e7]", ambler::io::shortest(g));
+impl HumanSimulateArgs {
+    fn request(&self) -> SimulateRequest {
+        SimulateRequest {
+            file: self.file.clone(),
+            body: self.body.clone(),
+            track: self.track.clone(),
+            kp: self.kp,
+            kd: self.kd,
+            moments: self.moments.clone(),
+            gravity: self.gravity,
+            stride: self.stride,
+            tol: self.tol,
         }
-        Ok(g)
-    };
-    Ok(match a.track.as_str() {
-        "none" => {
-            if a.kp.is_some() || a.kd.is_some() {
-                bail!("--kp and --kd set the feedback of --track pd; --track is none");
-            }
-            Tracking::None
-        }
-        "pd" => Tracking::Pd { kp: gain(a.kp, 3000.0, "kp")?, kd: gain(a.kd, 100.0, "kd")? },
-        other => bail!("--track '{other}': choose none or pd"),
-    })
+    }
 }
 
 pub fn run(a: &HumanSimulateArgs) -> Result<()> {
@@ -89,40 +79,21 @@ pub fn run(a: &HumanSimulateArgs) -> Result<()> {
     {
         check_targets([Some(p.as_path())])?;
     }
-    let tracking = tracking(a)?;
-    let moments = match a.moments.as_str() {
-        "plates" => Moments::Plates,
-        "kinematic" => Moments::Kinematic,
-        other => bail!("--moments '{other}': choose plates or kinematic"),
-    };
-    if !(a.tol.is_finite() && (1e-14..=1e-2).contains(&a.tol)) {
-        bail!("--tol {} is outside its valid range [1e-14, 1e-2]", ambler::io::shortest(a.tol));
-    }
-    let (mut body, body_name) = HumanBody::load(a.body.as_deref())?;
-    if let Some(g) = a.gravity {
-        body.gravity = g;
-        body.check()?;
-    }
-    let c3d = C3d::read(&a.file)?;
-    let motion = trial_motion(&c3d, &default_settings(None))?;
-    let mut model = NineSegment::new(&body)?;
-    let inverse = whole_body_inverse(&mut model, &motion)?;
-    let settings =
-        SimulationSettings { moments, stride: a.stride, tol: a.tol, ..SimulationSettings::new(tracking) };
-    let sim = simulate(&model, &motion, &inverse, &settings)?;
+    let run = simulate_trial(&a.request())?;
+    let (sim, gravity) = (&run.sim, run.body.gravity);
     if a.json {
-        outln!("{}", serde_json::to_string_pretty(&json(&sim, &c3d.path, &body_name, body.gravity))?);
+        outln!("{}", serde_json::to_string_pretty(&json(sim, &run.path, &run.body_name, gravity))?);
     } else {
-        summary(&sim, &c3d.path, &body_name, body.gravity);
+        summary(sim, &run.path, &run.body_name, gravity);
     }
     if let Some(out) = &a.out {
-        write_atomic(out, csv(&sim).as_bytes())?;
+        write_atomic(out, run.csv().as_bytes())?;
         if !a.json {
             outln!("results: {} ({} frames)", out.display(), sim.samples.len());
         }
     }
     if let Some(p) = &a.plot {
-        let wrote = write_figures(p, &figures(&sim, body.mass_kg * body.gravity))?;
+        let wrote = write_figures(p, &figures(sim, run.weight()))?;
         if !a.json {
             for w in wrote {
                 outln!("wrote {}", w.display());
@@ -233,35 +204,6 @@ fn json(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> serde_js
         "rejected": sim.stats.rejected,
         "rhs_evals": sim.stats.rhs_evals,
     })
-}
-
-fn csv(sim: &Simulation) -> String {
-    let names = ambler::human::body::COORDINATES;
-    let mut head = vec!["time_s".to_string(), "percent".into(), "phase".into()];
-    head.extend(names.iter().map(|n| format!("{n}_sim")));
-    head.extend(names.iter().map(|n| format!("{n}_measured")));
-    head.extend(DRIVEN_NAMES.iter().map(|n| format!("{n}_moment_Nm")));
-    head.extend(DRIVEN_NAMES.iter().map(|n| format!("{n}_moment_inverse_Nm")));
-    for side in ["left", "right"] {
-        for c in ["Fx_N", "Fy_N", "cop_m"] {
-            head.push(format!("{side}_{c}"));
-        }
-    }
-    let mut t = head.join(",");
-    t.push('\n');
-    let f = |v: f64| if v.is_finite() { ambler::io::shortest(v) } else { "nan".into() };
-    for s in &sim.samples {
-        let mut row = vec![f(s.time), f(sim.percent(s.time)), s.phase.label()];
-        row.extend(s.q.iter().chain(&s.q_measured).map(|v| f(*v)));
-        row.extend(DRIVEN.iter().map(|k| f(s.u[*k])));
-        row.extend(DRIVEN.iter().map(|k| f(s.u_inverse[*k])));
-        for l in &s.loads {
-            row.extend([l.force[0], l.force[1], l.cop].map(f));
-        }
-        t.push_str(&row.join(","));
-        t.push('\n');
-    }
-    t
 }
 
 fn figures(sim: &Simulation, weight: f64) -> Vec<(String, Figure)> {

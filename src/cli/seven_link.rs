@@ -3,15 +3,15 @@
 
 use super::output::{check_targets, write_atomic};
 use super::plot::write_figures;
-use ambler::human::seven_link::{SevenLink, SevenLinkBody};
-use ambler::human::seven_link_fit::fit_feet;
+use ambler::human::seven_link::SevenLink;
 use ambler::human::seven_link_motion::GaitMotion;
+use ambler::human::seven_link_request::{SAMPLE_DT, SevenLinkRequest, SevenLinkRun, seven_link_trial};
 use ambler::human::seven_link_sim::{
-    Gains, Run, Sample, com_arcs, humps, plate_rms_bw, rms_difference, run_prescribed, run_tracked,
+    Run, Sample, com_arcs, humps, plate_rms_bw, rms_difference, run_prescribed,
 };
 use ambler::num::{Method, Options};
 use ambler::viz::plot::Figure;
-use anyhow::{Context, Result, bail};
+use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -74,42 +74,24 @@ pub struct SevenLinkArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// Samples every 2.5 ms.
-const SAMPLE_DT: f64 = 0.0025;
-
-fn options(method: &str, dt: f64, tol: f64) -> Result<Options> {
-    let Some(method) = Method::parse(method) else {
-        bail!("unknown integrator '{method}'; choose one of: euler, rk4, dopri5, dop853");
-    };
-    if !(dt.is_finite() && dt > 0.0 && dt <= SAMPLE_DT) {
-        bail!("--dt {dt} is out of range; valid: (0, {SAMPLE_DT}] s");
-    }
-    if !(tol.is_finite() && (1e-14..=1e-2).contains(&tol)) {
-        bail!("--tol {tol} is out of range; valid: 1e-14 to 1e-2");
-    }
-    Ok(Options { method, dt, rtol: tol, atol: tol, ..Options::default() })
-}
-
-fn body(a: &SevenLinkArgs, mass: f64) -> Result<SevenLinkBody> {
-    let mut b = match SevenLinkBody::builtin(&a.body) {
-        Some(mut b) => {
-            if a.body == "winter" {
-                b = SevenLinkBody::winter(mass, ambler::human::seven_link::SUBJECT_HEIGHT);
-            }
-            b.upper_body.body_mass = mass;
-            b
+impl SevenLinkArgs {
+    fn request(&self) -> SevenLinkRequest {
+        SevenLinkRequest {
+            trial: self.trial.clone(),
+            body: self.body.clone(),
+            stride: self.stride,
+            strides: self.strides,
+            integrator: self.integrator.clone(),
+            dt: self.dt,
+            tol: self.tol,
+            k: self.k,
+            c: self.c,
+            fit: !self.no_fit,
+            tracked: self.tracked,
+            kp: self.kp,
+            kd: self.kd,
         }
-        None if a.body.ends_with(".toml") => SevenLinkBody::from_toml(std::path::Path::new(&a.body))?,
-        None => bail!("--body {}: unknown body; give table3, winter or a .toml body file", a.body),
-    };
-    if let Some(k) = a.k {
-        b.contact.stiffness = k;
     }
-    if let Some(c) = a.c {
-        b.contact.damping = c;
-    }
-    b.check()?;
-    Ok(b)
 }
 
 fn pct(t: f64, period: f64) -> f64 {
@@ -118,28 +100,16 @@ fn pct(t: f64, period: f64) -> f64 {
 
 pub fn run(a: &SevenLinkArgs) -> Result<()> {
     check_targets([a.out.as_deref()])?;
-    let opts = options(&a.integrator, a.dt, a.tol)?;
-    if !(1..=20).contains(&a.strides) {
-        bail!("--strides {} is out of range; valid: 1 to 20", a.strides);
-    }
-    for (name, v) in [("--kp", a.kp), ("--kd", a.kd)] {
-        if !(v.is_finite() && (0.0..=1e6).contains(&v)) {
-            bail!("{name} {v} is out of range; valid: 0 to 1e6");
-        }
-    }
-    let mut motion = GaitMotion::from_file(&a.trial, a.stride)?;
-    let body = body(a, motion.mass_kg)?;
-    let mut sl = SevenLink::new(&body)?;
-    let fit = if a.no_fit { None } else { fit_feet(&mut sl, &mut motion) };
-    let w = sl.weight();
+    let run = seven_link_trial(&a.request())?;
+    let (sl, motion, w) = (&run.model, &run.motion, run.weight());
     outln!(
         "seven-link model ({}): {:.2} kg, upper body {:.2} kg; 8 sole spheres, k {} N/m, c {} N s/m, mu {}",
         a.body,
         sl.mass(),
-        body.upper_mass(),
-        body.contact.stiffness,
-        body.contact.damping,
-        body.contact.friction
+        sl.body.upper_mass(),
+        sl.body.contact.stiffness,
+        sl.body.contact.damping,
+        sl.body.contact.friction
     );
     outln!(
         "trial {}: stride {} from the right foot strike at {:.3} s, {:.3} s long",
@@ -151,7 +121,7 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
     let ev: Vec<String> =
         motion.events.iter().map(|(n, t)| format!("{n} {:.0} %", pct(*t, motion.period))).collect();
     outln!("  events: {}", ev.join(", "));
-    match fit {
+    match run.fit {
         Some(f) => outln!(
             "  feet fitted to the stride: ankle offsets {:.2} and {:.2} deg, soles shifted {:.1} and {:.1} mm (left, right)",
             f.ankle_offset[0].to_degrees(),
@@ -161,47 +131,29 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
         ),
         None => outln!("  feet not fitted (the measured angles as they are)"),
     }
-    let reference = run_prescribed(&sl, &motion, opts, SAMPLE_DT, a.strides)
-        .context("the prescribed-motion run failed")?;
-    outln!("prescribed joints, base free in x and y ({}):", describe(&opts));
-    summarise(&reference, &motion, w);
-    let mut shown = reference.clone();
-    if a.tracked {
-        let gains = Gains { kp: a.kp, kd: a.kd };
-        let tracked = run_tracked(&sl, &motion, &reference, gains, opts, SAMPLE_DT, a.strides)
-            .context("the tracked run failed")?;
-        outln!("torque-driven joints, PD tracking (kp {} N m/rad, kd {} N m s/rad):", a.kp, a.kd);
-        summarise(&tracked, &motion, w);
-        let err = tracked
-            .samples
-            .iter()
-            .flat_map(|s| {
-                let (qr, _, _) = motion.eval(s.t);
-                (0..6).map(move |j| (s.q[2 + j] - qr[j]).abs())
-            })
-            .fold(0.0, f64::max);
-        let share = |f: &dyn Fn(&Sample) -> [f64; 6]| {
-            tracked.samples.iter().flat_map(f).map(|x| x * x).sum::<f64>().sqrt()
-        };
+    outln!("prescribed joints, base free in x and y ({}):", describe(&run.options));
+    summarise(&run.prescribed, motion, w);
+    if let Some((tracked, gains)) = &run.tracked {
+        outln!("torque-driven joints, PD tracking (kp {} N m/rad, kd {} N m s/rad):", gains.kp, gains.kd);
+        summarise(tracked, motion, w);
         outln!(
             "  largest joint tracking error {:.2} deg; feedback {:.1} % of the joint torques (RMS)",
-            err.to_degrees(),
-            100.0 * share(&|s| s.feedback) / share(&|s| s.torque)
+            run.tracking_error(tracked).to_degrees(),
+            100.0 * SevenLinkRun::feedback_share(tracked)
         );
-        shown = tracked;
     }
     if a.euler_steps {
-        euler_steps(&sl, &motion, w)?;
+        euler_steps(sl, motion, w)?;
     }
     if a.kc_table {
-        kc_table(&sl, &motion, opts)?;
+        kc_table(sl, motion, run.options)?;
     }
     if let Some(out) = &a.out {
-        write_atomic(out, csv(&shown, &motion, w).as_bytes())?;
+        write_atomic(out, run.csv().as_bytes())?;
         outln!("wrote {}", out.display());
     }
     if let Some(dir) = &a.plot {
-        let files = write_figures(dir, &figures(&shown, &motion, w))?;
+        let files = write_figures(dir, &figures(run.shown(), motion, w))?;
         outln!("wrote {} pictures into {}", files.len(), dir.display());
     }
     Ok(())
@@ -300,28 +252,6 @@ fn kc_table(base: &SevenLink, motion: &GaitMotion, opts: Options) -> Result<()> 
         }
     }
     Ok(())
-}
-
-fn csv(r: &Run, motion: &GaitMotion, w: f64) -> String {
-    let mut s = String::from(
-        "t_s,percent,x_m,y_m,hip_l_rad,knee_l_rad,ankle_l_rad,hip_r_rad,knee_r_rad,ankle_r_rad,com_x_m,com_y_m,\
-         grf_l_x_n,grf_l_y_n,grf_r_x_n,grf_r_y_n,vertical_bw,plates_bw,\
-         torque_hip_l_nm,torque_knee_l_nm,torque_ankle_l_nm,torque_hip_r_nm,torque_knee_r_nm,torque_ankle_r_nm\n",
-    );
-    let f = ambler::io::shortest;
-    for x in &r.samples {
-        let tf = x.t.rem_euclid(motion.period);
-        let mut row = vec![f(x.t), f(pct(tf, motion.period))];
-        row.extend(x.q.iter().map(|v| f(*v)));
-        row.extend(x.com.iter().map(|v| f(*v)));
-        row.extend(x.grf.iter().flatten().map(|v| f(*v)));
-        row.push(f(x.vertical() / w));
-        row.push(f(motion.plate_vertical_bw(tf)));
-        row.extend(x.torque.iter().map(|v| f(*v)));
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    s
 }
 
 fn figures(r: &Run, motion: &GaitMotion, w: f64) -> Vec<(String, Figure)> {

@@ -4,12 +4,10 @@
 use super::output::{num, write_atomic};
 use super::plot::write_figures;
 use super::track_plot::{angle_figure, compare_figure, rate_figure, tracks_picture};
-use ambler::vision::compare::{Comparison, FRACTIONS, compare};
+use ambler::vision::compare::{Comparison, FRACTIONS};
 use ambler::vision::csv::tracking_csv;
-use ambler::vision::markerset::FillMethod;
-use ambler::vision::{Flag, FrameSource, MarkerSet, Motion, Tracking, track_source};
-use ambler::walkers::{Walker, build};
-use ambler::with_walker;
+use ambler::vision::track_request::{TrackRequest, track_frames};
+use ambler::vision::{Flag, MarkerSet, Tracking};
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use std::path::PathBuf;
@@ -47,42 +45,34 @@ pub struct TrackArgs {
     pub timing: bool,
 }
 
+impl TrackArgs {
+    fn request(&self) -> TrackRequest {
+        TrackRequest {
+            frames: self.frames.clone(),
+            markers: self.markers.clone(),
+            fps: self.fps,
+            fill: self.fill.clone(),
+            compare: self.compare.clone(),
+            set: self.set.clone(),
+        }
+    }
+}
+
 pub fn run(a: &TrackArgs) -> Result<()> {
-    let mut set = MarkerSet::load(&a.markers)?;
-    if let Some(f) = &a.fill {
-        let Some(m) = FillMethod::parse(f) else { bail!("--fill {f}: choose linear, cubic, spline or none") };
-        set.limits.fill = m;
-    }
-    if !a.set.is_empty() && a.compare.is_none() {
-        bail!("--set changes the --compare walker's parameters; give --compare MODEL");
-    }
-    // the walker first, so that a bad model name fails before any work
-    let walker = match &a.compare {
-        Some(model) => Some(build(model, &a.set)?),
-        None => None,
-    };
-    let source = FrameSource::open(&a.frames)?;
-    let started = std::time::Instant::now();
-    let tr = track_source(&source, &set, a.fps)?;
-    let elapsed = started.elapsed().as_secs_f64();
+    let run = track_frames(&a.request())?;
+    let tr = &run.tracking;
     if a.timing {
         eprintln!(
             "decoded and tracked {} frames in {:.3} s: {:.1} frames/s on {} threads; detection alone {:.1} frames/s per thread",
             tr.info.count,
-            elapsed,
-            tr.info.count as f64 / elapsed,
+            run.seconds,
+            tr.info.count as f64 / run.seconds,
             rayon::current_num_threads(),
             tr.info.count as f64 / tr.detect_seconds.max(1e-9)
         );
     }
-    let comparison = match (&walker, &a.compare) {
-        (Some(w), Some(model)) => {
-            Some((model.clone(), with_walker!(w, w => model_comparison(w, &set, &tr))?))
-        }
-        _ => None,
-    };
     if let Some(path) = &a.out {
-        write_atomic(path, tracking_csv(&tr).as_bytes())?;
+        write_atomic(path, tracking_csv(tr).as_bytes())?;
     }
     let mut written = Vec::new();
     if let Some(dir) = &a.plot {
@@ -94,21 +84,20 @@ pub fn run(a: &TrackArgs) -> Result<()> {
         }
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create the folder {}", dir.display()))?;
-        let first = source.first()?;
-        let png = tracks_picture(&first, &tr)?;
+        let first = run.source.first()?;
+        let png = tracks_picture(&first, tr)?;
         let p = dir.join("tracks.png");
         write_atomic(&p, &png)?;
         written.push(p);
-        let mut figs =
-            vec![("angles".to_string(), angle_figure(&tr)), ("rates".to_string(), rate_figure(&tr))];
-        if let Some((model, c)) = &comparison {
-            figs.push(("compare".to_string(), compare_figure(&tr, c, model)));
+        let mut figs = vec![("angles".to_string(), angle_figure(tr)), ("rates".to_string(), rate_figure(tr))];
+        if let Some((model, c)) = &run.comparison {
+            figs.push(("compare".to_string(), compare_figure(tr, c, model)));
         }
         written.extend(write_figures(dir, &figs)?);
     }
-    print_summary(a, &set, &tr);
-    if let Some((model, c)) = &comparison {
-        print_comparison(model, &tr, c);
+    print_summary(a, &run.set, tr);
+    if let Some((model, c)) = &run.comparison {
+        print_comparison(model, tr, c);
     }
     if let Some(p) = &a.out {
         outln!("CSV: {}", p.display());
@@ -117,23 +106,6 @@ pub fn run(a: &TrackArgs) -> Result<()> {
         outln!("plot: {}", p.display());
     }
     Ok(())
-}
-
-/// Simulate enough of the walker's gait to cover the video and two steps more, and compare.
-fn model_comparison<const N: usize, W: Walker<N>>(
-    w: &W,
-    set: &MarkerSet,
-    tr: &Tracking,
-) -> Result<Comparison> {
-    // the commands' default integrator: DOP853 at 1e-10
-    let options = ambler::num::Options::default();
-    let video = tr.info.count as f64 / tr.fps;
-    // one step to learn the period, then the steps the video needs
-    let probe = Motion::of_gait(w, options, 1, 1e-3)?;
-    let period = probe.duration().max(1e-3);
-    let steps = ((video / period).ceil() as usize + 3).min(100_000);
-    let motion = Motion::of_gait(w, options, steps, (1.0 / tr.fps / 20.0).min(1e-3))?;
-    Ok(compare(set, tr, &motion)?)
 }
 
 fn counts(flags: &[Flag]) -> (usize, usize, usize) {

@@ -54,31 +54,62 @@ pub fn bifurcation_diagram_with_progress<W: Walker<N>, const N: usize>(
     let mut attractor = *start;
     let mut out = Vec::with_capacity(opts.values.len());
     for &value in &opts.values {
-        let w = walker.with_param(&opts.param, value)?;
-        let mut map = StrideMap::new(&w, opts.integrator);
-        let mut x = attractor;
-        let mut kept = Vec::with_capacity(opts.keep);
-        let mut failure = None;
-        for step in 0..opts.transient + opts.keep {
-            if step >= opts.transient {
-                kept.push(x);
-            }
-            match map.stride(&x) {
-                Ok(s) => x = s.next,
-                Err(e) => {
-                    failure = Some(with_step(e.0, step));
-                    break;
-                }
-            }
-        }
-        if failure.is_none() {
-            attractor = x;
-        }
-        let period = if failure.is_none() { cycle_period(&kept, opts.keep / 2) } else { None };
-        out.push(DiagramColumn { value, kept, failure, period });
+        let (column, next) = diagram_column(walker, &attractor, opts, value)?;
+        attractor = next;
+        out.push(column);
         progress.report(out.len() as f64, opts.values.len() as f64);
     }
     Ok(out)
+}
+
+/// The values `values` of a diagram walked in turn from `start` (a part of
+/// [`bifurcation_diagram`]'s values, walked from the state the values before them left):
+/// their columns and the state the next value walks from. Parts walked one after another
+/// give the whole diagram's columns exactly.
+pub fn diagram_part<W: Walker<N>, const N: usize>(
+    walker: &W,
+    start: &[f64; N],
+    opts: &DiagramOptions,
+    values: &[f64],
+) -> Result<(Vec<DiagramColumn<N>>, [f64; N])> {
+    let mut attractor = *start;
+    let mut out = Vec::with_capacity(values.len());
+    for &value in values {
+        let (column, next) = diagram_column(walker, &attractor, opts, value)?;
+        attractor = next;
+        out.push(column);
+    }
+    Ok((out, attractor))
+}
+
+/// One value of the diagram walked from `start`, and the state the next value walks from:
+/// the last state reached if the walker walked, else `start`.
+fn diagram_column<W: Walker<N>, const N: usize>(
+    walker: &W,
+    start: &[f64; N],
+    opts: &DiagramOptions,
+    value: f64,
+) -> Result<(DiagramColumn<N>, [f64; N])> {
+    let w = walker.with_param(&opts.param, value)?;
+    let mut map = StrideMap::new(&w, opts.integrator);
+    let mut x = *start;
+    let mut kept = Vec::with_capacity(opts.keep);
+    let mut failure = None;
+    for step in 0..opts.transient + opts.keep {
+        if step >= opts.transient {
+            kept.push(x);
+        }
+        match map.stride(&x) {
+            Ok(s) => x = s.next,
+            Err(e) => {
+                failure = Some(with_step(e.0, step));
+                break;
+            }
+        }
+    }
+    let next = if failure.is_none() { x } else { *start };
+    let period = if failure.is_none() { cycle_period(&kept, opts.keep / 2) } else { None };
+    Ok((DiagramColumn { value, kept, failure, period }, next))
 }
 
 /// The outcome of a failed stride, with the step it failed in.

@@ -34,7 +34,7 @@ pub use basin::{
 pub use bifurcation::{Bifurcation, Kind as BifurcationKind, TestValues, test_values};
 pub use bifurcation_diagram::{
     DiagramColumn, DiagramOptions, SAME_STATE, bifurcation_diagram, bifurcation_diagram_with_progress,
-    cycle_period, with_step,
+    cycle_period, diagram_part, with_step,
 };
 pub use continuation::{
     Branch, BranchEnd, BranchPoint, Continuation, ContinuationOptions, Scale, continue_gaits,

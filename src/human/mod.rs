@@ -10,8 +10,10 @@ pub mod nine_segment;
 pub mod seven_link;
 pub mod seven_link_fit;
 pub mod seven_link_motion;
+pub mod seven_link_request;
 pub mod seven_link_sim;
 pub mod simulate;
+pub mod simulate_request;
 pub mod trial_motion;
 
 pub use error::HumanError;

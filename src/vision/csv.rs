@@ -20,13 +20,11 @@ pub fn tracking_csv(tr: &Tracking) -> String {
         let _ = write!(s, ",{n}_rad,{n}_rate_rad_s,{n}_acc_rad_s2,{n}_flag");
     }
     s.push('\n');
-    let mpp = tr.metres_per_pixel;
-    let origin = tr.origin;
     for i in 0..tr.info.count {
         let _ = write!(s, "{i},{:.6}", tr.time(i));
         for t in &tr.tracks {
             let p = t.px[i];
-            let m = [(p[0] - origin[0]) * mpp, (origin[1] - p[1]) * mpp];
+            let m = tr.metres(p);
             let _ = write!(
                 s,
                 ",{},{},{},{},{}",

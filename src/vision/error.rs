@@ -38,6 +38,13 @@ pub enum VisionError {
     BadFps { value: f64, hint: String },
     #[error("{what}: {reason}")]
     Invalid { what: String, reason: String },
+    /// An option of a run with a bad value; the message names the option as the command line
+    /// spells it (`--set`), the value and what is valid.
+    #[error("{message}")]
+    BadOption { option: &'static str, message: String },
+    /// The walker to compare with could not be built.
+    #[error(transparent)]
+    Walker(#[from] crate::AmblerError),
 }
 
 pub type Result<T> = std::result::Result<T, VisionError>;

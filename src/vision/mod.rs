@@ -24,6 +24,7 @@ pub mod raster;
 pub mod render;
 pub mod threshold;
 pub mod track;
+pub mod track_request;
 pub mod tracking;
 
 pub use error::VisionError;

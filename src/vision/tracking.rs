@@ -36,6 +36,12 @@ impl Tracking {
     pub fn time(&self, i: usize) -> f64 {
         i as f64 / self.fps
     }
+
+    /// A pixel `p` in metres from the origin, x forward and y up.
+    pub fn metres(&self, p: [f64; 2]) -> [f64; 2] {
+        let (mpp, o) = (self.metres_per_pixel, self.origin);
+        [(p[0] - o[0]) * mpp, (o[1] - p[1]) * mpp]
+    }
 }
 
 fn check_fps(fps: f64, hint: &str) -> Result<f64> {
