@@ -548,7 +548,8 @@ fn column_from_json<const N: usize>(v: &serde_json::Value) -> Result<DiagramColu
         .iter()
         .map(|x| {
             let x: Vec<f64> = serde_json::from_value(x.clone()).map_err(|e| e.to_string())?;
-            <[f64; N]>::try_from(x.as_slice()).map_err(|_| format!("a kept state has {} values, not {N}", x.len()))
+            <[f64; N]>::try_from(x.as_slice())
+                .map_err(|_| format!("a kept state has {} values, not {N}", x.len()))
         })
         .collect::<Result<Vec<_>, String>>()?;
     let failure = serde_json::from_value(v["failure"].clone()).map_err(|e| e.to_string())?;
