@@ -61,3 +61,44 @@ fn cycle_period_finds_the_smallest_period() {
     let drift: Vec<[f64; 1]> = (0..8).map(|i| [i as f64 * 1e-3]).collect();
     assert_eq!(cycle_period(&drift, 4), None);
 }
+
+/// A diagram walked in parts, each from the state the part before it ended in, is the whole
+/// diagram exactly: the values are a chain, and the parts only cut it.
+#[test]
+fn parts_walked_in_turn_are_the_whole_diagram() {
+    use ambler::gait::diagram_part;
+    let w = SimplestWalker::with_slope(0.009).unwrap();
+    let values = vec![0.014, 0.016, 0.0178, 0.0185, 0.0189, 0.0192, 0.0195];
+    let w0 = w.with_param("slope", values[0]).unwrap();
+    let g = find_gaits(&w0, Options::default());
+    let start = g.gaits.iter().find(|g| g.stable).unwrap().fixed_point.state;
+    let opts = DiagramOptions {
+        param: "slope".into(),
+        values: values.clone(),
+        transient: 60,
+        keep: 8,
+        integrator: Options::default(),
+    };
+    let whole = bifurcation_diagram(&w, &start, &opts).unwrap();
+    // the diagram has values that walk on a cycle and values that fall, on both sides of the cuts
+    assert!(whole.iter().any(|c| c.failure.is_some()) && whole.iter().any(|c| c.period.is_some()));
+    for cuts in [vec![3], vec![1, 2, 5], vec![1, 2, 3, 4, 5, 6]] {
+        let mut at = start;
+        let mut cols = Vec::new();
+        let mut lo = 0;
+        for hi in cuts.iter().copied().chain([values.len()]) {
+            let (part, next) = diagram_part(&w, &at, &opts, &values[lo..hi]).unwrap();
+            cols.extend(part);
+            at = next;
+            lo = hi;
+        }
+        assert_eq!(cols.len(), whole.len());
+        for (a, b) in cols.iter().zip(&whole) {
+            assert_eq!(
+                (a.value, &a.kept, &a.failure, a.period),
+                (b.value, &b.kept, &b.failure, b.period),
+                "cuts {cuts:?}"
+            );
+        }
+    }
+}

@@ -80,8 +80,23 @@ class Walker:
         self, param: str, from_: str, to: str, log: bool, max_period: int, figures: bool
     ) -> dict[str, Any]: ...
     def bifurcation(
-        self, param: str, from_: str, to: str, log: bool, points: int, transient: int, keep: int, figures: bool
+        self,
+        param: str,
+        from_: str,
+        to: str,
+        log: bool,
+        points: int,
+        transient: int,
+        keep: int,
+        figures: bool,
+        parts: list[str] | None = None,
     ) -> dict[str, Any]: ...
+    def bifurcation_plan(
+        self, param: str, from_: str, to: str, log: bool, points: int, transient: int, keep: int
+    ) -> tuple[str, list[float], list[float]]: ...
+    def bifurcation_part(
+        self, param: str, transient: int, keep: int, values: list[float], start: list[float]
+    ) -> str: ...
     def basin_cells(
         self,
         x: str,
