@@ -10,9 +10,11 @@ pub mod nine_segment;
 pub mod seven_link;
 pub mod seven_link_fit;
 pub mod seven_link_motion;
+pub mod seven_link_request;
 pub mod seven_link_sim;
 pub mod shared_body;
 pub mod simulate;
+pub mod simulate_request;
 pub mod trial_motion;
 
 pub use error::HumanError;
