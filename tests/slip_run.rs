@@ -271,3 +271,79 @@ fn stability_map_is_the_same_on_any_number_of_threads() {
         assert_eq!(on(threads).cells, one.cells, "{threads} threads");
     }
 }
+
+/// Newton's method on `P(x) = x` written out in full, as a reference for the stability map's:
+/// every backtracking trial with its Jacobian, every iteration run (the map's search judges
+/// trials on the stride alone and stops where a start cannot converge). The same update,
+/// damping and acceptance rule as `gait::fixed_point` with `max_iters = 10`.
+fn reference_fixed_point(map: &mut StrideMap<'_, SlipRunner, 5>, x0: &[f64; 5]) -> Option<([f64; 5], f64)> {
+    use ambler::gait::{modes, spectral_radius};
+    use nalgebra::{DMatrix, DVector};
+    let (tol, max_iters, max_step) = (1e-11, 10, 0.25);
+    let residual = |x: &[f64; 5], p: &[f64; 5]| (0..5).map(|i| (p[i] - x[i]).abs()).fold(0.0, f64::max);
+    let mut x = *x0;
+    let mut s = map.stride_with_jacobian(&x).ok()?;
+    let mut r = residual(&x, &s.next);
+    for it in 0..=max_iters {
+        let jac = s.jacobian.unwrap();
+        if r < tol {
+            return modes(&jac).ok().map(|m| (x, spectral_radius(&m)));
+        }
+        if it == max_iters {
+            return None;
+        }
+        let a = DMatrix::<f64>::from_fn(5, 5, |i, j| jac[i][j] - if i == j { 1.0 } else { 0.0 });
+        let dx = a.lu().solve(&DVector::<f64>::from_fn(5, |i, _| x[i] - s.next[i]))?;
+        let mut lambda = if dx.amax() > max_step { max_step / dx.amax() } else { 1.0 };
+        let mut accepted = None;
+        for _ in 0..12 {
+            let trial: [f64; 5] = std::array::from_fn(|i| x[i] + lambda * dx[i]);
+            match map.stride_with_jacobian(&trial) {
+                Ok(st) => {
+                    let rt = residual(&trial, &st.next);
+                    if rt.is_finite() && (rt < r || lambda < 1e-3 || rt < 10.0 * tol) {
+                        accepted = Some((trial, st, rt));
+                        break;
+                    }
+                }
+                Err(e) if e.is_budget() => return None,
+                Err(_) => {}
+            }
+            lambda *= 0.5;
+        }
+        (x, s, r) = accepted?;
+    }
+    None
+}
+
+#[test]
+fn stability_map_is_that_of_newtons_method_in_full() {
+    // Over the map of the README (60-75 deg, 10-40 kN/m) on a coarse grid: cells with two
+    // gaits, with one and with none. Each row walks along alpha from the walker's guesses,
+    // then from the gaits of the cell before, as `stability_map` does.
+    let w = runner(&[]);
+    let alpha = GridAxis { param: "alpha".into(), lo: 60f64.to_radians(), hi: 75f64.to_radians(), cells: 12 };
+    let k = GridAxis { param: "k".into(), lo: 10000.0, hi: 40000.0, cells: 12 };
+    let map = stability_map(&w, &alpha, &k, Options::default()).unwrap();
+    let mut empty = 0;
+    for j in 0..k.cells {
+        let mut before: Vec<[f64; 5]> = Vec::new();
+        for i in 0..alpha.cells {
+            let wc = w.with_param("k", k.value(j)).unwrap().with_param("alpha", alpha.value(i)).unwrap();
+            let mut sm = StrideMap::new(&wc, Options::default());
+            let starts = if before.is_empty() { wc.gait_seeds() } else { before.clone() };
+            let mut gaits: Vec<([f64; 5], f64)> = Vec::new();
+            for s in &starts {
+                let Some((x, radius)) = reference_fixed_point(&mut sm, s) else { continue };
+                if !gaits.iter().any(|g| (0..5).all(|n| (g.0[n] - x[n]).abs() < 1e-6)) {
+                    gaits.push((x, radius));
+                }
+            }
+            let cell = &map.cells[j * alpha.cells + i];
+            assert_eq!(cell.gaits, gaits, "cell ({i}, {j})");
+            empty += usize::from(gaits.is_empty());
+            before = gaits.iter().map(|g| g.0).collect();
+        }
+    }
+    assert!(empty > 20 && empty < 100, "{empty} cells without a gait");
+}

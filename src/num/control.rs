@@ -43,8 +43,9 @@ impl Controller {
     /// |h_new| after accepting a step of size |h| with scaled error `err <= 1`.
     pub fn accepted(&mut self, err: f64, h: f64) -> f64 {
         let fac11 = err.powf(self.expo1);
-        let fac = fac11 / self.facold.powf(self.beta) / self.safe;
-        let fac = fac.clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
+        // dop853.f has no PI term (BETA = 0): errold^0 = 1 is not computed.
+        let lund = if self.beta == 0.0 { fac11 } else { fac11 / self.facold.powf(self.beta) };
+        let fac = (lund / self.safe).clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
         let mut h_new = h / fac;
         self.facold = err.max(1e-4);
         if self.last_rejected {

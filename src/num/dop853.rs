@@ -2,7 +2,7 @@
 //! (HNW I, Sec. II.5 and II.6; dop853.f, with CONTD8).
 
 use super::dop853_coeffs::{A, B, BHH1, BHH2, BHH3, C, D, ER, STAGES, STEP_STAGES};
-use super::rk::{Tol, inv_scale, linear_combination, stage_value};
+use super::rk::{Stages, Tol, column_sum, cut, first, inv_scale, linear_combination, rows, stage_value};
 use super::system::OdeSystem;
 
 /// Index of f(t + h, x_new) in `k`.
@@ -13,6 +13,16 @@ pub const EVALS_PER_STEP: usize = STEP_STAGES - 1;
 pub const EVALS_DENSE: usize = STAGES - STEP_STAGES - 1;
 /// Number of dense-output coefficient vectors.
 pub const CONT: usize = 8;
+
+/// Stage `i` of the tableau: `k_i = f(t + c_i h, x + h sum_{j<i} a_ij k_j)`, its sum over a
+/// constant number of terms (`ytmp` receives the stage value); `k` holds every row.
+macro_rules! stages {
+    ($sys:expr, $t:expr, $h:expr, $x:expr, $k:expr, $ytmp:expr; $($i:literal)+) => {$({
+        let (done, rest) = $k.split_at_mut($i);
+        stage_value::<$i, _>($ytmp, $x, $h, first::<$i, STAGES>(&A[$i]), done);
+        $sys.rhs($t + C[$i] * $h, $ytmp, rest[0]);
+    })+};
+}
 
 /// One trial step of size h from (t, x) with k\[0\] = f(t, x): fills k[1..=11] and `x_new`,
 /// using `inc` as scratch (it holds sum_j B_j k_j on return). Returns dop853.f's error
@@ -25,29 +35,25 @@ pub fn attempt<S: OdeSystem + ?Sized>(
     t: f64,
     h: f64,
     x: &[f64],
-    k: &mut [Vec<f64>],
+    k: &mut Stages,
     x_new: &mut [f64],
     inc: &mut [f64],
     tol: Tol,
 ) -> f64 {
-    for i in 1..STEP_STAGES {
-        stage_value(inc, x, h, &A[i][..i], &k[..i]);
-        sys.rhs(t + C[i] * h, inc, &mut k[i]);
-    }
-    linear_combination(inc, &B[..STEP_STAGES], &k[..STEP_STAGES]);
+    let mut k = k.rows_mut::<STAGES>();
+    stages!(sys, t, h, x, k, inc; 1 2 3 4 5 6 7 8 9 10 11);
+    let n = x.len();
+    linear_combination::<STEP_STAGES, _>(inc, first(&B), &k);
     for ((xn, &xi), &d) in x_new.iter_mut().zip(x).zip(inc.iter()) {
         *xn = xi + h * d;
     }
+    let kr = cut::<STEP_STAGES, _>(&k, n);
     let (mut err5, mut err3) = (0.0, 0.0);
     for i in 0..tol.n_err {
         let sk = inv_scale(tol.atol, tol.rtol, x[i], x_new[i]);
-        let e3 = inc[i] - BHH1 * k[0][i] - BHH2 * k[8][i] - BHH3 * k[11][i];
-        let mut e5 = 0.0;
-        for (j, &ej) in ER.iter().enumerate() {
-            if ej != 0.0 {
-                e5 += ej * k[j][i];
-            }
-        }
+        let e3 = inc[i] - BHH1 * kr[0][i] - BHH2 * kr[8][i] - BHH3 * kr[11][i];
+        // (dop853.f adds the terms to 0: the same value, up to the sign of a zero, squared)
+        let e5 = column_sum(&ER, &kr, i);
         err3 += (e3 * sk) * (e3 * sk);
         err5 += (e5 * sk) * (e5 * sk);
     }
@@ -60,8 +66,8 @@ pub fn attempt<S: OdeSystem + ?Sized>(
 
 /// After acceptance: k\[12\] = f(t_new, x_new) (first stage of the next step, used by the
 /// dense output).
-pub fn finish<S: OdeSystem + ?Sized>(sys: &S, t_new: f64, x_new: &[f64], k: &mut [Vec<f64>]) {
-    sys.rhs(t_new, x_new, &mut k[END]);
+pub fn finish<S: OdeSystem + ?Sized>(sys: &S, t_new: f64, x_new: &[f64], k: &mut Stages) {
+    sys.rhs(t_new, x_new, k.row_mut(END));
 }
 
 /// The three extra stages k[13..=15] (dop853.f) and the coefficients of CONTD8:
@@ -74,41 +80,45 @@ pub fn dense_coeffs<S: OdeSystem + ?Sized>(
     h: f64,
     x0: &[f64],
     x1: &[f64],
-    k: &mut [Vec<f64>],
+    k: &mut Stages,
     ytmp: &mut [f64],
-    cont: &mut [Vec<f64>],
+    cont: &mut Stages,
 ) {
-    for i in STEP_STAGES + 1..STAGES {
-        stage_value(ytmp, x0, h, &A[i][..i], &k[..i]);
-        sys.rhs(t0 + C[i] * h, ytmp, &mut k[i]);
-    }
-    let [r0, r1, r2, r3, rest @ ..] = cont else {
-        panic!("dop853 dense output needs {CONT} coefficient vectors");
-    };
-    for i in 0..x0.len() {
+    let mut k = k.rows_mut::<STAGES>();
+    stages!(sys, t0, h, x0, k, ytmp; 13 14 15);
+    let n = x0.len();
+    let (k0, kend) = (&k[0][..n], &k[END][..n]);
+    let [r0, r1, r2, r3, rest @ ..] = cont.rows_mut::<CONT>();
+    for i in 0..n {
         let ydiff = x1[i] - x0[i];
-        let bspl = h * k[0][i] - ydiff;
+        let bspl = h * k0[i] - ydiff;
         r0[i] = x0[i];
         r1[i] = ydiff;
         r2[i] = bspl;
-        r3[i] = ydiff - h * k[END][i] - bspl;
+        r3[i] = ydiff - h * kend[i] - bspl;
     }
-    for (r, d) in rest.iter_mut().zip(&D) {
-        linear_combination(r, d, k);
-        for v in r.iter_mut() {
-            *v *= h;
-        }
+    // written out a row of D at a time, so that each row is a constant in its sums
+    macro_rules! dense_rows {
+        ($($m:literal)+) => {$({
+            let r = &mut *rest[$m];
+            linear_combination::<STAGES, _>(r, &D[$m], &k);
+            for v in r.iter_mut() {
+                *v *= h;
+            }
+        })+};
     }
+    dense_rows!(0 1 2 3);
 }
 
 /// dop853.f CONTD8: with s = theta, s1 = 1 - theta,
 /// x = r0 + s (r1 + s1 (r2 + s (r3 + s1 (r4 + s (r5 + s1 (r6 + s r7)))))).
-pub fn dense_eval(cont: &[Vec<f64>], theta: f64, out: &mut [f64]) {
+pub fn dense_eval(cont: &Stages, theta: f64, out: &mut [f64]) {
     let s = theta;
     let s1 = 1.0 - theta;
-    let [r0, r1, r2, r3, r4, r5, r6, r7, ..] = cont else {
-        panic!("dop853 dense output needs {CONT} coefficient vectors");
-    };
+    let n = out.len();
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = rows::<CONT>(cont.all(), cont.dim());
+    let (r0, r1, r2, r3) = (&r0[..n], &r1[..n], &r2[..n], &r3[..n]);
+    let (r4, r5, r6, r7) = (&r4[..n], &r5[..n], &r6[..n], &r7[..n]);
     for (i, o) in out.iter_mut().enumerate() {
         *o = r0[i]
             + s * (r1[i]

@@ -1,7 +1,7 @@
 //! DOPRI5 step, error estimate and dense output (HNW I, Sec. II.5 and II.6; dopri5.f).
 
 use super::dopri5_coeffs::{A, C, D, E, STAGES};
-use super::rk::{Tol, inv_scale, stage_value};
+use super::rk::{Stages, Tol, cut, first, inv_scale, rows, stage_value};
 use super::system::OdeSystem;
 
 /// Index of the FSAL stage f(t + h, x_new) in `k`.
@@ -20,17 +20,24 @@ pub fn attempt<S: OdeSystem + ?Sized>(
     t: f64,
     h: f64,
     x: &[f64],
-    k: &mut [Vec<f64>],
+    k: &mut Stages,
     x_new: &mut [f64],
     ytmp: &mut [f64],
     tol: Tol,
 ) -> f64 {
-    for i in 1..END {
-        stage_value(ytmp, x, h, &A[i][..i], &k[..i]);
-        sys.rhs(t + C[i] * h, ytmp, &mut k[i]);
+    let mut k = k.rows_mut::<STAGES>();
+    macro_rules! stages {
+        ($($i:literal)+) => {$({
+            let (done, rest) = k.split_at_mut($i);
+            stage_value::<$i, _>(ytmp, x, h, first::<$i, STAGES>(&A[$i]), done);
+            sys.rhs(t + C[$i] * h, ytmp, rest[0]);
+        })+};
     }
-    stage_value(x_new, x, h, &A[END][..END], &k[..END]);
-    sys.rhs(t + h, x_new, &mut k[END]);
+    stages!(1 2 3 4 5);
+    let (done, rest) = k.split_at_mut(END);
+    stage_value::<END, _>(x_new, x, h, first::<END, STAGES>(&A[END]), done);
+    sys.rhs(t + h, x_new, rest[0]);
+    let k = cut::<STAGES, _>(&k, x.len());
     let mut sum = 0.0;
     for i in 0..tol.n_err {
         let mut e = 0.0;
@@ -47,10 +54,9 @@ pub fn attempt<S: OdeSystem + ?Sized>(
 
 /// Coefficients of the continuous extension (dopri5.f, "PREPARE DENSE OUTPUT"):
 /// r0 = x0, r1 = x1 - x0, r2 = h k1 - r1, r3 = r1 - h k7 - r2, r4 = h sum_j D_j k_j.
-pub fn dense_coeffs(x0: &[f64], x1: &[f64], h: f64, k: &[Vec<f64>], cont: &mut [Vec<f64>]) {
-    let [r0, r1, r2, r3, r4, ..] = cont else {
-        panic!("dopri5 dense output needs {CONT} coefficient vectors");
-    };
+pub fn dense_coeffs(x0: &[f64], x1: &[f64], h: f64, k: &Stages, cont: &mut Stages) {
+    let [r0, r1, r2, r3, r4] = cont.rows_mut::<CONT>();
+    let k = rows::<STAGES>(k.all(), x0.len());
     for i in 0..x0.len() {
         let ydiff = x1[i] - x0[i];
         let bspl = h * k[0][i] - ydiff;
@@ -69,10 +75,11 @@ pub fn dense_coeffs(x0: &[f64], x1: &[f64], h: f64, k: &[Vec<f64>], cont: &mut [
 }
 
 /// dopri5.f CONTD5: x(t0 + theta h) = r0 + theta (r1 + (1-theta) (r2 + theta (r3 + (1-theta) r4))).
-pub fn dense_eval(cont: &[Vec<f64>], theta: f64, out: &mut [f64]) {
+pub fn dense_eval(cont: &Stages, theta: f64, out: &mut [f64]) {
     let th1 = 1.0 - theta;
+    let [r0, r1, r2, r3, r4] = rows::<CONT>(cont.all(), cont.dim());
     for (i, o) in out.iter_mut().enumerate() {
-        *o = cont[0][i] + theta * (cont[1][i] + th1 * (cont[2][i] + theta * (cont[3][i] + th1 * cont[4][i])));
+        *o = r0[i] + theta * (r1[i] + th1 * (r2[i] + theta * (r3[i] + th1 * r4[i])));
     }
 }
 

@@ -2,6 +2,7 @@
 //! Runge-Kutta method (HNW I, Sec. II.1, Table 1.2), linear and cubic Hermite interpolation
 //! (HNW I, Sec. II.6, (6.7)).
 
+use super::rk::Stages;
 use super::system::OdeSystem;
 
 /// Explicit Euler: x_new = x + h k0 with k0 = f(t, x).
@@ -19,20 +20,21 @@ pub fn rk4<S: OdeSystem + ?Sized>(
     t: f64,
     h: f64,
     x: &[f64],
-    k: &mut [Vec<f64>],
+    k: &mut Stages,
     x_new: &mut [f64],
     ytmp: &mut [f64],
 ) {
     let half = 0.5 * h;
     for (j, (c, a)) in [(0.5, half), (0.5, half), (1.0, h)].into_iter().enumerate() {
-        for ((y, &xi), &f) in ytmp.iter_mut().zip(x).zip(&k[j]) {
+        for ((y, &xi), &f) in ytmp.iter_mut().zip(x).zip(k.row(j)) {
             *y = xi + a * f;
         }
-        sys.rhs(t + c * h, ytmp, &mut k[j + 1]);
+        sys.rhs(t + c * h, ytmp, k.row_mut(j + 1));
     }
     let h6 = h / 6.0;
+    let (k0, k1, k2, k3) = (k.row(0), k.row(1), k.row(2), k.row(3));
     for (i, xn) in x_new.iter_mut().enumerate() {
-        *xn = x[i] + h6 * (k[0][i] + 2.0 * (k[1][i] + k[2][i]) + k[3][i]);
+        *xn = x[i] + h6 * (k0[i] + 2.0 * (k1[i] + k2[i]) + k3[i]);
     }
 }
 
@@ -48,6 +50,8 @@ pub fn linear(x0: &[f64], x1: &[f64], theta: f64, out: &mut [f64]) {
 ///          + theta (theta-1) ((1-2 theta)(x1-x0) + (theta-1) h f0 + theta h f1).
 pub fn hermite(x0: &[f64], f0: &[f64], x1: &[f64], f1: &[f64], h: f64, theta: f64, out: &mut [f64]) {
     let (a, b) = (theta * (theta - 1.0), 1.0 - 2.0 * theta);
+    let n = out.len();
+    let (x0, f0, x1, f1) = (&x0[..n], &f0[..n], &x1[..n], &f1[..n]);
     for (i, o) in out.iter_mut().enumerate() {
         let d = x1[i] - x0[i];
         *o = x0[i] + theta * d + a * (b * d + (theta - 1.0) * h * f0[i] + theta * h * f1[i]);

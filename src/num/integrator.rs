@@ -5,7 +5,7 @@
 use super::control::{Controller, StepLimits, initial_step};
 use super::error::NumError;
 use super::method::{Method, Options};
-use super::rk::{Tol, all_finite};
+use super::rk::{Stages, Tol, all_finite};
 use super::system::OdeSystem;
 use super::{dop853, dopri5, fixed};
 
@@ -38,10 +38,10 @@ pub struct Integrator {
     /// |h| proposed for the next step; 0 means "choose with HINIT".
     h_next: f64,
     /// Stage derivatives; k[0] = f(t_prev, x_prev) of the last step.
-    k: Vec<Vec<f64>>,
+    k: Stages,
     ytmp: Vec<f64>,
     x_new: Vec<f64>,
-    cont: Vec<Vec<f64>>,
+    cont: Stages,
     /// k[0] = f(t, x).
     k1_valid: bool,
     /// k[end] = f(t, x) (FSAL stage, or Rk4's lazily computed end slope).
@@ -73,10 +73,10 @@ impl Integrator {
             x_prev: vec![0.0; dim],
             h_last: 0.0,
             h_next: 0.0,
-            k: vec![vec![0.0; dim]; n_k],
+            k: Stages::new(n_k, dim),
             ytmp: vec![0.0; dim],
             x_new: vec![0.0; dim],
-            cont: vec![vec![0.0; dim]; n_cont],
+            cont: Stages::new(n_cont, dim),
             k1_valid: false,
             end_valid: false,
             cont_ready: false,
@@ -193,7 +193,7 @@ impl Integrator {
     fn begin_step<S: OdeSystem + ?Sized>(&mut self, sys: &S) -> Result<(), NumError> {
         if self.end_valid {
             if let Some(e) = self.end_index() {
-                self.k.swap(0, e);
+                self.k.copy_row(e, 0);
                 self.k1_valid = true;
             }
             self.end_valid = false;
@@ -202,9 +202,9 @@ impl Integrator {
             if !all_finite(&self.x) {
                 return Err(NumError::NonFinite { t: self.t });
             }
-            sys.rhs(self.t, &self.x, &mut self.k[0]);
+            sys.rhs(self.t, &self.x, self.k.row_mut(0));
             self.stats.rhs_evals += 1;
-            if !all_finite(&self.k[0]) {
+            if !all_finite(self.k.row(0)) {
                 return Err(NumError::NonFinite { t: self.t });
             }
             self.k1_valid = true;
@@ -223,7 +223,7 @@ impl Integrator {
         let (t, x, k, xn, y) = (self.t, &self.x, &mut self.k, &mut self.x_new, &mut self.ytmp);
         match self.opts.method {
             Method::Euler => {
-                fixed::euler(h, x, &k[0], xn);
+                fixed::euler(h, x, k.row(0), xn);
                 0.0
             }
             Method::Rk4 => {
@@ -254,7 +254,7 @@ impl Integrator {
             Method::Euler | Method::Rk4 => self.end_valid = false,
         }
         if let (true, Some(e)) = (self.end_valid, self.end_index())
-            && !all_finite(&self.k[e])
+            && !all_finite(self.k.row(e))
         {
             return Err(NumError::NonFinite { t: t_new });
         }
@@ -284,7 +284,7 @@ impl Integrator {
                 order: self.opts.method.order(),
             };
             let n_err = self.tol(sys).n_err;
-            let (x, k0) = (&self.x, &self.k[0]);
+            let (x, k0) = (&self.x, self.k.row(0));
             let (ytmp, rest) = (&mut self.ytmp, &mut self.x_new);
             self.h_next = initial_step(sys, lim, n_err, self.t, x, k0, dir, ytmp, rest);
             self.stats.rhs_evals += 1;
@@ -395,7 +395,7 @@ impl Integrator {
             Method::Euler => fixed::linear(&self.x_prev, &self.x, theta, out),
             Method::Rk4 => {
                 self.ensure_end_slope(sys);
-                fixed::hermite(&self.x_prev, &self.k[0], &self.x, &self.k[4], h, theta, out);
+                fixed::hermite(&self.x_prev, self.k.row(0), &self.x, self.k.row(4), h, theta, out);
             }
             Method::Dopri5 => {
                 if !self.cont_ready {
@@ -423,7 +423,7 @@ impl Integrator {
         if self.has_step && self.opts.method == Method::Dop853 && !self.cont_ready {
             let h = self.h_last;
             let theta = (s - self.t_prev) / h;
-            let (k0, k1) = (&self.k[0], &self.k[dop853::END]);
+            let (k0, k1) = (self.k.row(0), self.k.row(dop853::END));
             fixed::hermite(&self.x_prev, k0, &self.x, k1, h, theta, out);
         } else {
             self.dense(sys, s, out);
@@ -443,7 +443,7 @@ impl Integrator {
 
     fn ensure_end_slope<S: OdeSystem + ?Sized>(&mut self, sys: &S) {
         if !self.end_valid {
-            sys.rhs(self.t, &self.x, &mut self.k[4]);
+            sys.rhs(self.t, &self.x, self.k.row_mut(4));
             self.stats.rhs_evals += 1;
             self.end_valid = true;
         }
