@@ -72,7 +72,10 @@ pub fn fixed_point<W: Walker<N>, const N: usize>(
                     let rt = residual(&trial, &st.next);
                     if rt.is_finite() && (rt < r || lambda < 1e-3 || rt < 10.0 * opts.tol) {
                         if last && rt >= opts.tol {
-                            return Err(AmblerError::FixedPointNotConverged { iters: opts.max_iters, residual: rt });
+                            return Err(AmblerError::FixedPointNotConverged {
+                                iters: opts.max_iters,
+                                residual: rt,
+                            });
                         }
                         let st = map.stride_with_jacobian(&trial).map_err(failed)?;
                         let rt = residual(&trial, &st.next);

@@ -120,7 +120,13 @@ pub fn cut<const I: usize, R: AsRef<[f64]>>(k: &[R], n: usize) -> [&[f64]; I] {
 /// The increment is summed first and added to `x` last, to lose fewer digits of the
 /// increment.
 #[inline(always)]
-pub fn stage_value<const I: usize, R: AsRef<[f64]>>(out: &mut [f64], x: &[f64], h: f64, a: &[f64; I], k: &[R]) {
+pub fn stage_value<const I: usize, R: AsRef<[f64]>>(
+    out: &mut [f64],
+    x: &[f64],
+    h: f64,
+    a: &[f64; I],
+    k: &[R],
+) {
     let n = out.len();
     let k = cut::<I, R>(k, n);
     let x = &x[..n];
