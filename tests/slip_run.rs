@@ -272,10 +272,9 @@ fn stability_map_is_the_same_on_any_number_of_threads() {
     }
 }
 
-/// Newton's method on `P(x) = x` written out in full, as a reference for the stability map's:
-/// every backtracking trial with its Jacobian, every iteration run (the map's search judges
-/// trials on the stride alone and stops where a start cannot converge). The same update,
-/// damping and acceptance rule as `gait::fixed_point` with `max_iters = 10`.
+/// Newton's method on `P(x) = x` written out in full, as a reference for the stability map's
+/// search: every backtracking trial with its Jacobian, every iteration run, with the update,
+/// damping and acceptance rule of `gait::fixed_point` and `max_iters = 10`.
 fn reference_fixed_point(map: &mut StrideMap<'_, SlipRunner, 5>, x0: &[f64; 5]) -> Option<([f64; 5], f64)> {
     use ambler::gait::{modes, spectral_radius};
     use nalgebra::{DMatrix, DVector};

@@ -58,27 +58,14 @@ pub fn fixed_point<W: Walker<N>, const N: usize>(
         };
         let norm = dx.amax();
         let mut lambda = if norm > opts.max_step { opts.max_step / norm } else { 1.0 };
-        // Backtrack until the stride succeeds and the residual does not grow much. A trial
-        // is judged on P(trial) alone, the stride without its Jacobian: the stride with it
-        // takes the same steps (the sensitivities ride along outside the error control), so
-        // it gives the same P. Only the accepted trial's Jacobian is computed, and in the
-        // last iteration only when the trial has converged (otherwise it is not used).
-        let last = it + 1 == opts.max_iters;
+        // Backtrack until the stride succeeds and the residual does not grow much.
         let mut accepted = None;
         for _ in 0..12 {
             let trial: [f64; N] = std::array::from_fn(|i| x[i] + lambda * dx[i]);
-            match map.stride(&trial) {
+            match map.stride_with_jacobian(&trial) {
                 Ok(st) => {
                     let rt = residual(&trial, &st.next);
                     if rt.is_finite() && (rt < r || lambda < 1e-3 || rt < 10.0 * opts.tol) {
-                        if last && rt >= opts.tol {
-                            return Err(AmblerError::FixedPointNotConverged {
-                                iters: opts.max_iters,
-                                residual: rt,
-                            });
-                        }
-                        let st = map.stride_with_jacobian(&trial).map_err(failed)?;
-                        let rt = residual(&trial, &st.next);
                         accepted = Some((trial, st, rt));
                         break;
                     }
