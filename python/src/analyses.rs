@@ -870,7 +870,7 @@ fn basin_dict<'py, const N: usize, M: W<N>>(
             .iter()
             .flat_map(|t| t.points.iter().map(move |p| (p[spec.x.index], p[spec.y.index], t.name.clone())))
             .collect();
-        let map = basin_map(w.name(), &spec.x, &spec.y, names, w.section(), &attractors, cells, marks);
+        let map = basin_map(w.name(), &spec.x, &spec.y, (names, w.section()), &attractors, cells, marks);
         out.set_item("svg", map.to_svg())?;
     }
     Ok(out)

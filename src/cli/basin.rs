@@ -256,7 +256,8 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
                     t.points.iter().map(move |p| (p[spec.x.index], p[spec.y.index], t.name.clone()))
                 })
                 .collect();
-            let map = basin_map(w.name(), &spec.x, &spec.y, names, w.section(), &names_owned, &cells, marks);
+            let map =
+                basin_map(w.name(), &spec.x, &spec.y, (names, w.section()), &names_owned, &cells, marks);
             write_figures(target, &[("basin".to_string(), map)])?
         }
         None => Vec::new(),

@@ -150,13 +150,13 @@ pub fn diagram_figure<const N: usize>(
 }
 
 /// Categories of a basin's cells: the attractors, other cycles, each kind of fall, other
-/// failures, and undecided cells.
+/// failures, and undecided cells; the axes name the state variables and the section they are
+/// taken at.
 pub fn basin_map<const N: usize>(
     model: &str,
     x: &Axis,
     y: &Axis,
-    names: [&str; N],
-    section: &str,
+    (names, section): ([&str; N], &str),
     attractors: &[String],
     cells: &[Cell],
     marks: Vec<(f64, f64, String)>,
