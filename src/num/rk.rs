@@ -88,7 +88,7 @@ pub fn first<const I: usize, const S: usize>(row: &[f64; S]) -> &[f64; I] {
 /// The most stages a tableau here has (DOP853 with its dense output).
 pub const MAX_STAGES: usize = 16;
 
-/// `sum_j w[j] k_j[c]` over the non-zero w[j], in the order of j, the first term stored
+/// `sum_j w[j] k_j[c]` over the non-zero `w[j]`, in the order of `j`, the first term stored
 /// rather than added to 0 (0 when every weight is 0). Written out term by term, so that with
 /// `w` a constant tableau row the zero terms and their tests are gone after inlining.
 #[inline(always)]
