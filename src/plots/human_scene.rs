@@ -124,6 +124,9 @@ pub struct SceneFrame {
     pub notes: Vec<String>,
 }
 
+/// How far above the bodies' top \[m\] the legend's first line is drawn.
+const LEGEND_RISE: f64 = 0.35;
+
 /// The animation of `frames` on the ground `y = 0`, at `fps` frames a second of playback, the
 /// forces at `scale` \[N/m\]; `legend` lines (what each colour is, the force scale) are drawn
 /// above the bodies in every frame, then the frame's notes.
@@ -139,6 +142,7 @@ pub fn body_animation(
     anim.width = 800;
     anim.height = 500;
     let (mut x0, mut x1) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut y1 = f64::NEG_INFINITY;
     for f in frames {
         let mut shapes = Vec::new();
         for (body, style) in &f.bodies {
@@ -146,17 +150,25 @@ pub fn body_animation(
             for (a, b) in &body.segments {
                 x0 = x0.min(a.0.min(b.0));
                 x1 = x1.max(a.0.max(b.0));
+                y1 = y1.max(a.1.max(b.1));
             }
         }
         if let Some((x, top)) = f.bodies.first().and_then(|(b, _)| b.top()) {
             for (k, line) in legend.iter().chain(&f.notes).enumerate() {
-                shapes.push(Shape::Text { at: (x - 0.6, top + 0.35 - 0.07 * k as f64), text: line.clone() });
+                shapes.push(Shape::Text {
+                    at: (x - 0.6, top + LEGEND_RISE - 0.07 * k as f64),
+                    text: line.clone(),
+                });
             }
         }
         anim.push(f.time, f.step, shapes);
     }
-    if x0.is_finite() {
+    if x0.is_finite() && y1.is_finite() {
         anim.ground = vec![(x0 - 1.0, 0.0), (x1 + 1.0, 0.0)];
+        // the camera frames the bodies and the legend above them, not the force arrows: an
+        // arrow longer than the view (a constraint force's spike) is cut at its edge rather
+        // than shrinking the bodies; the title and readout take the top 0.3 m or so
+        anim.view = Some((x0 - 0.8, x1 + 0.8, -0.3, y1 + LEGEND_RISE + 0.45));
     }
     anim
 }
