@@ -143,3 +143,39 @@ fn an_interrupted_basin_resumes_from_its_checkpoint() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("part.csv.checkpoint"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Spring-mass walking's stable gait draws starts in slowly (|lambda| = 0.918, a spiral): 50
+/// steps leave the slice's cells that do not fall undecided, and the summary says how many
+/// steps the farthest start (0.1 m/s from the gait's y_dot) needs, ln(1e-6 / 0.1) / ln(0.918)
+/// = 134.4, so 135; with them every cell is decided.
+#[test]
+fn undecided_cells_are_told_the_steps_they_need() {
+    let run = |steps: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_ambler"))
+            .args(["basin", "slip-walk", "--x", "y:0.95:0.99", "--y", "y_dot:-0.1:0.1", "--grid", "12x8"])
+            .args(["--steps", steps])
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let short = run("50");
+    assert!(short.contains("32 cells ( 33.33%)  undecided"), "{short}");
+    let hint = short.lines().find(|l| l.contains("largest multiplier")).expect("a hint");
+    let n: usize = hint.split("about ").nth(1).and_then(|t| t.split(' ').next()).unwrap().parse().unwrap();
+    assert_eq!(n, 135, "{hint}");
+    let long = run(&n.to_string());
+    assert!(!long.contains("%)  undecided") && !long.contains("largest multiplier"), "{long}");
+    assert!(long.contains("converged: walking-2"), "{long}");
+}
+
+#[test]
+fn steps_to_settle_follows_the_linearised_map() {
+    use ambler::gait::steps_to_settle;
+    // 0.5^20 = 9.5e-7 < 1e-6 / 1, 0.5^19 = 1.9e-6
+    assert_eq!(steps_to_settle(0.5, 1.0), Some(20));
+    assert_eq!(steps_to_settle(0.9, 1e-7), Some(0));
+    assert_eq!(steps_to_settle(1.0, 0.1), None);
+    assert_eq!(steps_to_settle(f64::NAN, 0.1), None);
+    assert_eq!(steps_to_settle(0.0, 0.1), Some(1));
+}

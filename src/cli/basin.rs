@@ -7,7 +7,10 @@ use super::output::write_atomic;
 use super::plot::write_figures;
 use super::progress::Progress;
 use super::{WalkerArgs, integrator_options};
-use ambler::gait::{Axis, BasinSpec, Cell, CellOutcome, basin, find_gaits, gait_attractors};
+use ambler::gait::{
+    Axis, BasinSpec, Cell, CellOutcome, basin, farthest_start, find_gaits, gait_attractors, spectral_radius,
+    steps_to_settle,
+};
 use ambler::plots::basin_map;
 use ambler::walkers::Walker;
 use ambler::with_walker;
@@ -147,7 +150,25 @@ fn prepare<const N: usize, W: Walker<N>>(
     }
     let spec =
         BasinSpec { x, y, base, steps: a.steps, attractors: gait_attractors(&search.gaits), integrator };
-    compute(w, &spec, a)
+    // the slowest of the stable gaits, for the hint on undecided cells
+    let settle = search
+        .gaits
+        .iter()
+        .filter(|g| g.stable)
+        .map(|g| {
+            let radius = spectral_radius(&g.modes);
+            let steps = steps_to_settle(radius, farthest_start(&spec, &g.fixed_point.state));
+            Settle { name: g.name.clone(), radius, steps }
+        })
+        .max_by(|p, q| p.radius.total_cmp(&q.radius));
+    compute(w, &spec, a, settle)
+}
+
+/// How long the slowest stable gait takes to draw in the slice's farthest start.
+struct Settle {
+    name: String,
+    radius: f64,
+    steps: Option<usize>,
 }
 
 fn fingerprint<const N: usize, W: Walker<N>>(w: &W, s: &BasinSpec<N>) -> String {
@@ -161,7 +182,12 @@ fn fingerprint<const N: usize, W: Walker<N>>(w: &W, s: &BasinSpec<N>) -> String 
     .to_string()
 }
 
-fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinArgs) -> Result<()> {
+fn compute<const N: usize, W: Walker<N>>(
+    w: &W,
+    spec: &BasinSpec<N>,
+    a: &BasinArgs,
+    settle: Option<Settle>,
+) -> Result<()> {
     let print = fingerprint(w, spec);
     let ckpt = a.out.as_deref().map(checkpoint::path_for);
     let (file, done) = match &ckpt {
@@ -287,6 +313,16 @@ fn compute<const N: usize, W: Walker<N>>(w: &W, spec: &BasinSpec<N>, a: &BasinAr
             n,
             100.0 * *n as f64 / cells.len() as f64,
             if d.is_empty() { String::new() } else { format!(": {d}") }
+        );
+    }
+    let undecided = cells.iter().filter(|c| c.outcome == CellOutcome::Undecided).count();
+    if let Some(Settle { name, radius, steps: Some(n) }) = &settle
+        && undecided > 0
+        && *n > spec.steps
+    {
+        outln!(
+            "  the {name} gait's largest multiplier has modulus {radius:.4}: the farthest start of the slice needs \
+             about {n} steps to come within 1e-6 of it; --steps {n} or more would decide more cells"
         );
     }
     if spec.x.cells <= 100 && spec.y.cells <= 60 {

@@ -101,6 +101,27 @@ impl<const N: usize> BasinSpec<N> {
     }
 }
 
+/// Steps for a start `distance` (max norm) from a gait whose largest multiplier has modulus
+/// `radius` to come within [`SAME_STATE`] of it, the distance at which a cell is taken to have
+/// reached the gait: `ln(SAME_STATE / distance) / ln(radius)` rounded up, from the return map
+/// linearised at the gait (`x_k - x* ~ radius^k (x_0 - x*)`). `None` for a gait that does not
+/// attract (`radius >= 1`); 0 for a start already within reach.
+pub fn steps_to_settle(radius: f64, distance: f64) -> Option<usize> {
+    if !(radius.is_finite() && radius >= 0.0 && radius < 1.0 && distance.is_finite()) {
+        return None;
+    }
+    if distance < SAME_STATE || radius == 0.0 {
+        return Some(usize::from(distance >= SAME_STATE));
+    }
+    Some(((SAME_STATE / distance).ln() / radius.ln()).ceil() as usize)
+}
+
+/// The farthest start of the slice from `gait` in the slice's two variables (its corners).
+pub fn farthest_start<const N: usize>(spec: &BasinSpec<N>, gait: &[f64; N]) -> f64 {
+    let far = |a: &Axis| (a.lo - gait[a.index]).abs().max((a.hi - gait[a.index]).abs());
+    far(&spec.x).max(far(&spec.y))
+}
+
 fn near<const N: usize>(a: &[f64; N], b: &[f64; N], tol: f64) -> bool {
     (0..N).all(|j| (a[j] - b[j]).abs() < tol)
 }

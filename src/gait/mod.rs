@@ -29,7 +29,8 @@ pub use ballistic::{
     natural_swing_time, solve as solve_ballistic, step_half_angle,
 };
 pub use basin::{
-    Attractor, Axis, BasinSpec, Cell, CellOutcome, MAX_PERIOD, basin, classify, gait_attractors,
+    Attractor, Axis, BasinSpec, Cell, CellOutcome, MAX_PERIOD, basin, classify, farthest_start,
+    gait_attractors, steps_to_settle,
 };
 pub use bifurcation::{Bifurcation, Kind as BifurcationKind, TestValues, test_values};
 pub use bifurcation_diagram::{
