@@ -1,9 +1,9 @@
-//! Issue 10, item 3: a walker with actuators keeps every method of the walker without them.
+//! A walker with actuators keeps every method of the walker without them.
 //!
 //! `Actuated` forwards each method of `HybridModel` and `Walker` by name. The first test reads
 //! the two trait definitions from the source and fails when `Actuated`'s impls do not define a
 //! method of the trait (a defaulted method left out would silently answer with the default).
-//! The same holds for the impulse port (`ImpulseInput`). The others check that a driven
+//! The same holds for the two input ports (`ForceInput`, `ImpulseInput`). The others check that a driven
 //! compass gait with a push-off keeps its validity check, its impact columns and its completion
 //! on the section, and that the impulse actuators (push-off, kick) compose on any walker with
 //! the port.
@@ -83,6 +83,12 @@ fn actuated_forwards_every_method_of_both_traits() {
         "ImpulseInput<N> for Actuated<W, A>",
     );
     assert!(impulse.is_empty(), "Actuated does not forward ImpulseInput::{impulse:?}");
+    let force = missing(
+        "src/walkers/input.rs",
+        "pub trait ForceInput<const N: usize>",
+        "ForceInput<N> for Actuated<W, A>",
+    );
+    assert!(force.is_empty(), "Actuated does not forward ForceInput::{force:?}");
 }
 
 #[test]

@@ -41,12 +41,41 @@ impl<W: ForceInput<N> + ImpulseInput<N>, A: Actuator<W, N>, const N: usize> Forc
     /// The actuators' forces, then `extra`, added to the base's input.
     fn field_with_forces<D: Real>(&self, mode: usize, x: &[D; N], extra: &[D]) -> [D; N] {
         let k = self.base.coords();
-        let mut u: [D; N] = zeros();
-        self.law.add_forces(&self.base, mode, x, &mut u[..k]);
+        let mut u = self.forces(mode, x);
         for (ui, e) in u.iter_mut().zip(extra) {
             *ui += *e;
         }
         self.base.field_with_forces(mode, x, &u[..k])
+    }
+    fn hip_coords(&self) -> Option<(usize, usize)> {
+        self.base.hip_coords()
+    }
+    fn torso_coords(&self) -> Option<(usize, usize)> {
+        self.base.torso_coords()
+    }
+    /// The base's guard with the actuators' forces and `extra`'s.
+    fn guard_with_forces<D: Real>(
+        &self,
+        mode: usize,
+        guard: usize,
+        x: &[D; N],
+        extra: impl Fn() -> [D; N],
+    ) -> D {
+        self.base.guard_with_forces(mode, guard, x, || {
+            let mut u = self.forces(mode, x);
+            for (ui, e) in u.iter_mut().zip(extra()) {
+                *ui += e;
+            }
+            u
+        })
+    }
+    /// The base's samples with the actuators' forces added to `extra`.
+    fn sample_values_with_forces(&self, mode: usize, x: &[f64; N], extra: &[f64]) -> Vec<f64> {
+        let mut u = self.forces(mode, x);
+        for (ui, e) in u.iter_mut().zip(extra) {
+            *ui += *e;
+        }
+        self.base.sample_values_with_forces(mode, x, &u[..self.base.coords()])
     }
     /// The base's seeds for the drive `extra` and the actuators'.
     fn gait_seeds_driven(&self, extra: &SeedHint) -> Vec<[f64; N]> {
@@ -62,6 +91,18 @@ impl<W: ForceInput<N> + ImpulseInput<N>, A: Actuator<W, N>, const N: usize> Forc
 }
 
 impl<W, A> Actuated<W, A> {
+    /// The actuators' generalized forces at `x` in `mode` (the first [`ForceInput::coords`]
+    /// entries; the rest zero).
+    pub fn forces<D: Real, const N: usize>(&self, mode: usize, x: &[D; N]) -> [D; N]
+    where
+        W: ForceInput<N> + ImpulseInput<N>,
+        A: Actuator<W, N>,
+    {
+        let mut u: [D; N] = zeros();
+        self.law.add_forces(&self.base, mode, x, &mut u[..self.base.coords()]);
+        u
+    }
+
     /// The actuators' impulses at the impact from `x` in `mode`, plus `extra`.
     pub fn impulses<D: Real, const N: usize>(
         &self,
@@ -123,6 +164,15 @@ where
     fn impact_admissible_with(&self, pre: &[f64; N], imp: &Impulses<f64>) -> Option<bool> {
         self.base.impact_admissible_with(pre, &self.impulses(0, pre, imp))
     }
+    fn guard_enabled_with(
+        &self,
+        mode: usize,
+        guard: usize,
+        x: &[f64; N],
+        extra: impl Fn() -> Impulses<f64>,
+    ) -> bool {
+        self.base.guard_enabled_with(mode, guard, x, || self.impulses(mode, x, &extra()))
+    }
 }
 
 impl<W, A, const N: usize> HybridModel<N> for Actuated<W, A>
@@ -139,14 +189,16 @@ where
     fn guards(&self, mode: usize) -> &'static [Guard] {
         self.base.guards(mode)
     }
+    /// The base's guard, with the actuators' forces for a guard that depends on them.
     fn guard<D: Real>(&self, mode: usize, guard: usize, x: &[D; N]) -> D {
-        self.base.guard(mode, guard, x)
+        self.base.guard_with_forces(mode, guard, x, || self.forces(mode, x))
     }
     fn guard_same_as(&self, mode: usize, guard: usize) -> Option<usize> {
         self.base.guard_same_as(mode, guard)
     }
+    /// The base's, with the actuators' impulses for a guard that depends on them.
     fn guard_enabled(&self, mode: usize, guard: usize, x: &[f64; N]) -> bool {
-        self.base.guard_enabled(mode, guard, x)
+        self.base.guard_enabled_with(mode, guard, x, || self.impulses(mode, x, &Impulses::none()))
     }
     /// Every mode is integrated: the actuators' forces change the flow, so a closed form of
     /// the base's (a ballistic flight) does not hold for the driven walker.
@@ -246,11 +298,17 @@ impl<W: ForceInput<N> + ImpulseInput<N>, A: Actuator<W, N>, const N: usize> Walk
     fn turn_ground(&self, x: &[f64; N], by: f64) -> [f64; N] {
         self.base.turn_ground(x, by)
     }
+    /// The base's columns, then the actuators'.
     fn sample_columns(&self) -> Vec<String> {
-        self.base.sample_columns()
+        let mut c = self.base.sample_columns();
+        c.extend(self.law.sample_columns(&self.base));
+        c
     }
+    /// The base's samples with the actuators' forces, then the actuators' own.
     fn sample_values(&self, mode: usize, x: &[f64; N]) -> Vec<f64> {
-        self.base.sample_values(mode, x)
+        let mut v = self.sample_values_with_forces(mode, x, &[]);
+        v.extend(self.law.sample_values(&self.base, mode, x));
+        v
     }
     /// The base's impact columns with the actuators' impulses.
     fn impact_columns(&self) -> Vec<String> {

@@ -9,7 +9,7 @@
 //! or a potential force) or as the power `u . q'` that the step integrates
 //! ([`Actuator::power`], the default); the work of its impulses is the walker's
 //! ([`ImpulseInput::impulse_work_with`]). A tuple of actuators is an actuator: their forces
-//! and impulses add, in order.
+//! and impulses add, in order; so is an `Option` of one (`None` adds nothing).
 
 use crate::error::Result;
 use crate::real::{Real, c};
@@ -60,6 +60,15 @@ pub trait Actuator<W: ForceInput<N> + ImpulseInput<N>, const N: usize>: Clone + 
     fn impulse_energy(&self, _walker: &W) -> [f64; 2] {
         [0.0, 0.0]
     }
+    /// Columns this actuator adds to a simulation's samples (its torque, say), after the
+    /// walker's own; none by default.
+    fn sample_columns(&self, _walker: &W) -> Vec<String> {
+        Vec::new()
+    }
+    /// The values of [`Actuator::sample_columns`] at `x` in `mode`.
+    fn sample_values(&self, _walker: &W, _mode: usize, _x: &[f64; N]) -> Vec<f64> {
+        Vec::new()
+    }
 }
 
 /// `a + b`, where `None` (no power to integrate) is the identity.
@@ -76,6 +85,45 @@ impl<W: ForceInput<N> + ImpulseInput<N>, const N: usize> Actuator<W, N> for () {
     fn add_forces<D: Real>(&self, _walker: &W, _mode: usize, _x: &[D; N], _u: &mut [D]) {}
     fn power(&self, _walker: &W, _mode: usize, _x: &[f64; N]) -> Option<f64> {
         None
+    }
+}
+
+/// An actuator that may be absent (a walker file without the table that names it): `None`
+/// adds nothing.
+impl<W: ForceInput<N> + ImpulseInput<N>, A: Actuator<W, N>, const N: usize> Actuator<W, N> for Option<A> {
+    fn add_forces<D: Real>(&self, walker: &W, mode: usize, x: &[D; N], u: &mut [D]) {
+        if let Some(a) = self {
+            a.add_forces(walker, mode, x, u);
+        }
+    }
+    fn power(&self, walker: &W, mode: usize, x: &[f64; N]) -> Option<f64> {
+        self.as_ref().and_then(|a| a.power(walker, mode, x))
+    }
+    fn swing_work(&self, walker: &W, start: &[f64; N], pre: &[f64; N]) -> f64 {
+        self.as_ref().map_or(0.0, |a| a.swing_work(walker, start, pre))
+    }
+    fn rebuild(&self, walker: &W) -> Result<Self> {
+        self.as_ref().map(|a| a.rebuild(walker)).transpose()
+    }
+    fn acts_like_slope(&self, walker: &W) -> f64 {
+        self.as_ref().map_or(0.0, |a| a.acts_like_slope(walker))
+    }
+    fn add_impulses<D: Real>(&self, walker: &W, mode: usize, x: &[D; N], imp: &mut Impulses<D>) {
+        if let Some(a) = self {
+            a.add_impulses(walker, mode, x, imp);
+        }
+    }
+    fn acting(&self) -> [bool; 2] {
+        self.as_ref().map_or([false, false], |a| a.acting())
+    }
+    fn impulse_energy(&self, walker: &W) -> [f64; 2] {
+        self.as_ref().map_or([0.0, 0.0], |a| a.impulse_energy(walker))
+    }
+    fn sample_columns(&self, walker: &W) -> Vec<String> {
+        self.as_ref().map_or_else(Vec::new, |a| a.sample_columns(walker))
+    }
+    fn sample_values(&self, walker: &W, mode: usize, x: &[f64; N]) -> Vec<f64> {
+        self.as_ref().map_or_else(Vec::new, |a| a.sample_values(walker, mode, x))
     }
 }
 
@@ -116,6 +164,16 @@ macro_rules! tuple_actuator {
                 let e = [0.0, 0.0];
                 $(let f = self.$i.impulse_energy(walker); let e = [e[0] + f[0], e[1] + f[1]];)+
                 e
+            }
+            fn sample_columns(&self, walker: &W) -> Vec<String> {
+                let mut c = Vec::new();
+                $(c.extend(self.$i.sample_columns(walker));)+
+                c
+            }
+            fn sample_values(&self, walker: &W, mode: usize, x: &[f64; N]) -> Vec<f64> {
+                let mut v = Vec::new();
+                $(v.extend(self.$i.sample_values(walker, mode, x));)+
+                v
             }
         }
     };

@@ -9,13 +9,16 @@
 //! compass gait is its plant driven by the actuators its parameters name ([`HipTorque`],
 //! [`TorsoHold`], [`VirtualSlope`], [`VirtualGravity`], [`PushoffImpulse`]); the simplest
 //! walker is its plant driven by [`PushoffImpulse`] and [`KickImpulse`]. Any state-feedback
-//! law on the compass gait is a [`TorqueLaw`], and [`Torqued`] drives it with one. The walker
-//! files' hip law, torso PD and push-off are still evaluated inside `mech`. A control input is
-//! any parameter, changed between steps.
+//! law on the compass gait is a [`TorqueLaw`], and [`Torqued`] drives it with one. A walker
+//! file's mechanism is driven the same way by the actuators its file names
+//! (`walkers::FileDrive`): the torso's PD hold ([`TorsoPd`]), Asano's energy-constraint hip law
+//! (`mech::HipControl`, an actuator here) and the push-off ([`PushoffImpulse`]). A control
+//! input is any parameter, changed between steps.
 
 mod actuated;
 mod actuator;
 mod energetics;
+mod energy_constraint;
 mod footfall;
 mod hip_torque;
 mod kick;
@@ -28,6 +31,7 @@ mod riccati;
 mod stepper;
 mod torque_law;
 mod torso_hold;
+mod torso_pd;
 mod virtual_gravity;
 mod virtual_slope;
 
@@ -50,5 +54,6 @@ pub use riccati::{RiccatiSolution, solve_dare};
 pub use stepper::{ControlledRun, ControlledStep, Controller, run_controlled, run_controlled_with_progress};
 pub use torque_law::{TorqueLaw, Torqued};
 pub use torso_hold::TorsoHold;
+pub use torso_pd::TorsoPd;
 pub use virtual_gravity::VirtualGravity;
 pub use virtual_slope::VirtualSlope;

@@ -12,7 +12,7 @@ use super::kinematics::{
     LinkFrames, frames, point_position, point_velocity, slope_axes, velocity_product_acceleration,
 };
 use super::linalg::solve_spd_upper;
-use super::model::{MAX_BODIES, MAX_COORDS, MAX_LINKS, Model, TorsoControl};
+use super::model::{MAX_BODIES, MAX_COORDS, MAX_LINKS, Model};
 use super::pairs::{mass_and_bias, momentum_rate};
 use crate::real::{Real, c};
 
@@ -22,7 +22,7 @@ pub struct Motion<D> {
     pub frames: LinkFrames<D>,
     /// Coordinate accelerations (a locked coordinate takes the one it follows).
     pub acc: [D; MAX_COORDS],
-    /// Applied generalized forces on each link's angle (the torso's PD torque).
+    /// Applied generalized forces on each link's angle (the actuators' torques).
     pub q_link: [D; MAX_LINKS],
 }
 
@@ -36,39 +36,8 @@ pub struct Dynamics<D> {
     pub a0: [[D; 2]; MAX_BODIES],
     /// Coordinate accelerations (a locked coordinate takes the one it follows).
     pub acc: [D; MAX_COORDS],
-    /// Applied generalized forces on each link's angle (the torso's PD torque, a hip law).
+    /// Applied generalized forces on each link's angle (the actuators' torques).
     pub q_link: [D; MAX_LINKS],
-}
-
-/// The torso's PD torque on the torso (and its reaction on the stance leg),
-/// `tau = -kp (th_torso - th_ref) - kd w_torso`.
-#[inline]
-fn torso_torque<D: Real>(t: &TorsoControl, f: &LinkFrames<D>) -> D {
-    -(f.angle[t.torso] - t.angle) * t.kp - f.rate[t.torso] * t.kd
-}
-
-/// The power of the torso's PD torque, `tau (w_torso - w_stance)` (it acts between the two
-/// links), or `None` for a walker without a torso. Its damping makes its work depend on the
-/// path, so the step integrates this.
-pub fn torso_power<const N: usize>(model: &Model, phase: usize, x: &[f64; N]) -> Option<f64> {
-    let t = model.torso.as_ref()?;
-    let f = frames(model, phase, x);
-    Some(torso_torque(t, &f) * (f.rate[t.torso] - f.rate[t.stance]))
-}
-
-#[inline]
-fn applied<D: Real>(model: &Model, f: &LinkFrames<D>) -> [D; MAX_LINKS] {
-    let mut q = [c::<D>(0.0); MAX_LINKS];
-    if let Some(t) = &model.torso {
-        let tau = torso_torque(t, f);
-        q[t.torso] += tau;
-        q[t.stance] -= tau;
-    }
-    // a hip torque law (hip_control.rs)
-    if let Some(h) = &model.hip_control {
-        h.apply(model, f, &mut q);
-    }
-    q
 }
 
 /// Body Jacobians and velocity-product accelerations into `jac` and `a0` (zeroed).
@@ -132,14 +101,26 @@ pub fn mass_matrix<D: Real, const N: usize>(
     m
 }
 
-/// Solve the equations of motion `M q'' = h + Q` at `x` in `phase`. The coordinate count is
-/// `N / 2`, a constant, so the loops over coordinates unroll.
+/// Solve the equations of motion of the passive mechanism, `M q'' = h`, at `x` in `phase`.
 #[inline(always)]
 pub fn motion<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N]) -> Motion<D> {
+    motion_with(model, phase, x, &[c::<D>(0.0); MAX_LINKS])
+}
+
+/// Solve the equations of motion `M q'' = h + Q` at `x` in `phase`, with `Q` the applied
+/// torques `q_link` on each link's own angle (the actuators', through the walker's force
+/// port), each added to the coordinate that drives its link in `phase`. The coordinate count
+/// is `N / 2`, a constant, so the loops over coordinates unroll.
+#[inline(always)]
+pub fn motion_with<D: Real, const N: usize>(
+    model: &Model,
+    phase: usize,
+    x: &[D; N],
+    q_link: &[D; MAX_LINKS],
+) -> Motion<D> {
     let n = N / 2;
     debug_assert_eq!(n, model.n);
     let frames = frames(model, phase, x);
-    let q_link = applied(model, &frames);
     let (m, mut rhs) = mass_upper_and_bias(model, phase, &frames, n);
     let coord_of = &model.phases[phase].coord_of;
     for k in 0..model.nl() {
@@ -151,11 +132,11 @@ pub fn motion<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N]) 
             acc[r] = acc[model.pairs.master[phase][r]];
         }
     }
-    Motion { frames, acc, q_link }
+    Motion { frames, acc, q_link: *q_link }
 }
 
 impl<D: Real> Dynamics<D> {
-    /// All zero, to be filled by [`accelerations_into`].
+    /// All zero, to be filled by [`accelerations_with`].
     #[inline]
     pub fn zero() -> Self {
         let z = c::<D>(0.0);
@@ -174,27 +155,28 @@ impl<D: Real> Dynamics<D> {
     }
 }
 
-/// Solve the equations of motion at `x` in `phase`, with the body Jacobians.
+/// Solve the equations of motion of the passive mechanism at `x` in `phase`, with the body
+/// Jacobians.
 #[inline]
 pub fn accelerations<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N]) -> Dynamics<D> {
-    let mut d = Dynamics::zero();
-    accelerations_into(model, phase, x, &mut d);
-    d
+    accelerations_with(model, phase, x, &[c::<D>(0.0); MAX_LINKS])
 }
 
-/// [`accelerations`] into `d`, which must be [`Dynamics::zero`].
+/// [`accelerations`] with the applied torques `q_link` on the link angles ([`motion_with`]).
 #[inline]
-pub fn accelerations_into<D: Real, const N: usize>(
+pub fn accelerations_with<D: Real, const N: usize>(
     model: &Model,
     phase: usize,
     x: &[D; N],
-    d: &mut Dynamics<D>,
-) {
-    let Motion { frames, acc, q_link } = motion(model, phase, x);
+    q_link: &[D; MAX_LINKS],
+) -> Dynamics<D> {
+    let mut d = Dynamics::zero();
+    let Motion { frames, acc, q_link } = motion_with(model, phase, x, q_link);
     jacobians(model, phase, &frames, &mut d.jac, &mut d.a0);
     d.frames = frames;
     d.acc = acc;
     d.q_link = q_link;
+    d
 }
 
 /// World accelerations of the bodies' mass centres.

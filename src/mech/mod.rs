@@ -37,8 +37,8 @@ mod pushoff;
 mod trig;
 
 pub use dynamics::{
-    Dynamics, Motion, accelerations, accelerations_into, energy, ground_force, joint_torque_residual,
-    kinetic_energy, mass_matrix, motion, potential_energy, torso_power,
+    Dynamics, Motion, accelerations, accelerations_with, energy, ground_force, joint_torque_residual,
+    kinetic_energy, mass_matrix, motion, motion_with, potential_energy,
 };
 pub use hip_control::{HipControl, HipTorque, com_position, com_velocity};
 pub use impact::{ImpactResult, heel_strike, heel_strike_pushed, knee_strike};
@@ -51,5 +51,5 @@ pub use model::{
     TorsoControl, TorsoSpec,
 };
 pub use pairs::{LinkPairs, PairTerm};
-pub use pushoff::Pushoff;
+pub use pushoff::{Pushoff, push_work, push_work_terms};
 pub use trig::{sin_cos, sin_cos_f64};

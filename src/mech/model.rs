@@ -69,7 +69,9 @@ pub struct Phase {
     pub coord_of: [usize; MAX_LINKS],
 }
 
-/// A torso held upright by a PD torque between the torso and the stance leg.
+/// A torso held upright by a PD torque between the torso and the stance leg: the walker's
+/// description of it, applied by its actuator (`control::TorsoPd` through the walker's force
+/// port), not by the dynamics here.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TorsoControl {
     pub torso: usize,
@@ -117,8 +119,10 @@ pub struct Model {
     /// Gravitational acceleration and slope \[rad\], positive downhill forward.
     pub gravity: f64,
     pub slope: f64,
+    /// The torso link and its PD hold (the walker's actuator applies it).
     pub torso: Option<TorsoControl>,
-    /// A hip torque law (`None`: the hip is passive, unless a torso's PD torque acts there).
+    /// A hip torque law as the walker describes it (`None`: none); the walker's actuator
+    /// applies it, the dynamics here are those of the passive mechanism.
     pub hip_control: Option<HipControl>,
     pub knees: Option<Knees>,
     /// Constant added to each link's coordinate to give its angle (the stance thigh sits at

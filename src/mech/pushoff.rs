@@ -81,47 +81,58 @@ impl Pushoff {
 
     /// Work of the push-off, `Pi^T v- + Pi^T M_f^-1 Pi / 2` (module docs).
     pub fn work<D: Real, const N: usize>(&self, model: &Model, phase: usize, x: &[D; N]) -> D {
-        let f = frames(model, phase, x);
-        let p = self.vector_at(model, &f);
-        let n = model.n;
-        let nl = model.nl();
-        let coord_of = &model.phases[phase].coord_of;
-        let z = c::<D>(0.0);
-        // floating-base Jacobian of a point: d(velocity)/d(C', q')
-        let jac_of = |pt: &Point| {
-            let mut jac = [[z; 2]; KF];
-            jac[0][0] = c(1.0);
-            jac[1][1] = c(1.0);
-            for k in 0..nl {
-                let v = f.along_d(k, pt.ab[k]);
-                jac[2 + coord_of[k]][0] += v[0];
-                jac[2 + coord_of[k]][1] += v[1];
-            }
-            jac
-        };
-        let m = n + 2;
-        let mut a = [[z; KF]; KF];
-        for b in &model.bodies {
-            let jac = jac_of(&b.com);
-            for r in 0..m {
-                for s in 0..m {
-                    a[r][s] += (jac[r][0] * jac[s][0] + jac[r][1] * jac[s][1]) * b.mass;
-                }
-            }
-            if let Some(k) = b.link {
-                a[2 + coord_of[k]][2 + coord_of[k]] += b.inertia;
-            }
-        }
-        for cdx in 0..n {
-            if !(0..nl).any(|k| coord_of[k] == cdx) {
-                a[2 + cdx][2 + cdx] = c(1.0);
-            }
-        }
-        let jh = jac_of(&model.hip);
-        let pi: [D; KF] = std::array::from_fn(|r| jh[r][0] * p[0] + jh[r][1] * p[1]);
-        let dv = solve_spd(a, pi, m);
-        let vh = point_velocity(model, &f, &model.hip, model.root);
-        let half: D = (0..m).fold(z, |s, r| s + pi[r] * dv[r]) * 0.5;
-        p[0] * vh[0] + p[1] * vh[1] + half
+        push_work(model, phase, x, self.vector(model, phase, x))
     }
+}
+
+/// Work of the world impulse `p` at the hip on the free mechanism at `x` in `phase`,
+/// `Pi^T v- + Pi^T M_f^-1 Pi / 2` with `Pi = J_h^T p` (module docs).
+pub fn push_work<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N], p: [D; 2]) -> D {
+    let (linear, half) = push_work_terms(model, phase, x, p);
+    linear + half
+}
+
+/// The two terms of [`push_work`]: `p . v_h-` and `Pi^T M_f^-1 Pi / 2`.
+pub fn push_work_terms<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N], p: [D; 2]) -> (D, D) {
+    let f = frames(model, phase, x);
+    let n = model.n;
+    let nl = model.nl();
+    let coord_of = &model.phases[phase].coord_of;
+    let z = c::<D>(0.0);
+    // floating-base Jacobian of a point: d(velocity)/d(C', q')
+    let jac_of = |pt: &Point| {
+        let mut jac = [[z; 2]; KF];
+        jac[0][0] = c(1.0);
+        jac[1][1] = c(1.0);
+        for k in 0..nl {
+            let v = f.along_d(k, pt.ab[k]);
+            jac[2 + coord_of[k]][0] += v[0];
+            jac[2 + coord_of[k]][1] += v[1];
+        }
+        jac
+    };
+    let m = n + 2;
+    let mut a = [[z; KF]; KF];
+    for b in &model.bodies {
+        let jac = jac_of(&b.com);
+        for r in 0..m {
+            for s in 0..m {
+                a[r][s] += (jac[r][0] * jac[s][0] + jac[r][1] * jac[s][1]) * b.mass;
+            }
+        }
+        if let Some(k) = b.link {
+            a[2 + coord_of[k]][2 + coord_of[k]] += b.inertia;
+        }
+    }
+    for cdx in 0..n {
+        if !(0..nl).any(|k| coord_of[k] == cdx) {
+            a[2 + cdx][2 + cdx] = c(1.0);
+        }
+    }
+    let jh = jac_of(&model.hip);
+    let pi: [D; KF] = std::array::from_fn(|r| jh[r][0] * p[0] + jh[r][1] * p[1]);
+    let dv = solve_spd(a, pi, m);
+    let vh = point_velocity(model, &f, &model.hip, model.root);
+    let half: D = (0..m).fold(z, |s, r| s + pi[r] * dv[r]) * 0.5;
+    (p[0] * vh[0] + p[1] * vh[1], half)
 }

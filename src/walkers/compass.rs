@@ -278,6 +278,10 @@ impl ForceInput<4> for CompassPlant {
     /// 3 degrees (half inter-leg angle 0.271 and 0.257 rad; rates per unit angle and
     /// `sqrt(g/l)`), scaled to the slope by the small-slope law `alpha ~ gamma^(1/3)`, the
     /// slope made steeper by `drive.slope` for actuators that act like one.
+    /// The two leg angles.
+    fn hip_coords(&self) -> Option<(usize, usize)> {
+        Some((0, 1))
+    }
     fn gait_seeds_driven(&self, drive: &SeedHint) -> Vec<[f64; 4]> {
         let gm = self.gamma;
         let w = (self.g / self.l).sqrt();

@@ -23,6 +23,37 @@ pub trait ForceInput<const N: usize>: Walker<N> {
     fn gait_seeds_driven(&self, _drive: &SeedHint) -> Vec<[f64; N]> {
         self.gait_seeds()
     }
+    /// The coordinates on either side of the hip, `(stance, swing)`: a torque `tau` at the hip
+    /// that swings the swing leg forward is `u[stance] += tau`, `u[swing] -= tau`, and works
+    /// through the change of `q[stance] - q[swing]`. `None` for a walker without a hip
+    /// coordinate pair.
+    fn hip_coords(&self) -> Option<(usize, usize)> {
+        None
+    }
+    /// The torso's coordinate (its angle from the vertical, positive leaning forward) and the
+    /// stance leg's, which takes its reaction at the hip: a torque `tau` on the torso is
+    /// `u[torso] += tau`, `u[stance] -= tau`. `None` for a walker whose torso (if any) is not a
+    /// coordinate.
+    fn torso_coords(&self) -> Option<(usize, usize)> {
+        None
+    }
+    /// Guard `guard` in `mode` at `x` with the applied forces that `forces` gives (a buffer of
+    /// `N` entries, the first [`ForceInput::coords`] used), for a walker whose checks depend on
+    /// them (a ground force, a joint's locking torque); `forces` is called only by such a
+    /// guard. By default the walker's own guard.
+    fn guard_with_forces<D: Real>(
+        &self,
+        mode: usize,
+        guard: usize,
+        x: &[D; N],
+        _forces: impl Fn() -> [D; N],
+    ) -> D {
+        self.guard(mode, guard, x)
+    }
+    /// [`Walker::sample_values`] with the applied forces `u` (length [`ForceInput::coords`]).
+    fn sample_values_with_forces(&self, mode: usize, x: &[f64; N], _u: &[f64]) -> Vec<f64> {
+        self.sample_values(mode, x)
+    }
 }
 
 /// What a walker's actuators do, for its first gait guesses
@@ -116,4 +147,17 @@ pub trait ImpulseInput<const N: usize>: Walker<N> {
     fn impact_values_with(&self, mode: usize, pre: &[f64; N], imp: &Impulses<f64>) -> Vec<f64>;
     /// [`Walker::impact_admissible`] with the impulses `imp`.
     fn impact_admissible_with(&self, pre: &[f64; N], imp: &Impulses<f64>) -> Option<bool>;
+    /// [`crate::hybrid::HybridModel::guard_enabled`] with the impulses that `impulses` gives at the impact
+    /// from `x`, for a walker whose guard depends on them (the trailing foot must leave the
+    /// ground after the push-off); `impulses` is called only by such a guard. By default the
+    /// walker's own.
+    fn guard_enabled_with(
+        &self,
+        mode: usize,
+        guard: usize,
+        x: &[f64; N],
+        _impulses: impl Fn() -> Impulses<f64>,
+    ) -> bool {
+        self.guard_enabled(mode, guard, x)
+    }
 }

@@ -31,7 +31,7 @@ pub use input::{ForceInput, ImpulseInput, Impulses, MAX_IMPULSES, SeedHint};
 pub use inverted_pendulum::InvertedPendulumWalker;
 pub use mcgeer_run::{McGeerRunner, RunnerBody};
 pub use mcgeer3d::McGeer3d;
-pub use mech_walker::MechWalker;
+pub use mech_walker::{FileDrive, MechPlant, MechWalker};
 pub use params::{ParamKind, ParamSpec, Params};
 pub use reaction::{ground_reaction, slope_components};
 pub use rimless::RimlessWheel;

@@ -9,20 +9,33 @@
 //! the stance foot's normal force reaches zero (it would lift off), the friction needed
 //! reaches the coefficient (it would slip), the stance knee's locking torque reaches zero (it
 //! would buckle), the swing foot strikes before its knee locks, or the trailing foot would
-//! not leave the ground at heel strike. A file's `[pushoff]` adds a toe-off impulse on the
-//! trailing foot just before each heel strike (`mech/pushoff.rs`).
+//! not leave the ground at heel strike.
+//!
+//! The walker is a [`MechPlant`], the passive mechanism, driven through its input ports
+//! (`ports.rs`: generalized forces on its coordinates, a world impulse at the hip before the
+//! collision) by the actuators its file names ([`FileDrive`], `drive.rs`): the torso's PD hold
+//! (`[torso]`, `control::TorsoPd`), the hip torque law (`[hip_control]`, Asano's energy
+//! constraint, `mech::HipControl`) and the toe-off push-off on the trailing foot just before
+//! each heel strike (`[pushoff]`, `control::PushoffImpulse`, its direction and work from
+//! `mech/pushoff.rs`). The validity checks see the actuators' forces and impulses.
 
+use super::input::{ForceInput, ImpulseInput, Impulses, SeedHint};
 use super::params::Params;
 use super::walker::{Joint, SCALED, SI, Units, Walker};
 use super::walker_file::{Validity, WalkerFile};
+use crate::control::Actuated;
 use crate::error::{AmblerError, Result};
 use crate::hybrid::HybridModel;
-use crate::mech::{self, HipControl, Model, Point, Pushoff};
+use crate::mech::{self, HipControl, MAX_LINKS, Model, Point, Pushoff};
 use crate::real::{Real, c};
 use nalgebra::Complex;
 use std::sync::Arc;
 
+mod drive;
 mod hybrid;
+mod ports;
+
+pub use drive::FileDrive;
 
 const NAMES_STRAIGHT: [&str; 4] = ["theta_st", "theta_sw", "theta_st_dot", "theta_sw_dot"];
 const NAMES_TORSO: [&str; 6] =
@@ -54,18 +67,44 @@ const JOINTS_KNEED: [&str; 10] = [
 ];
 const PAIRS: [(usize, usize); 5] = [(0, 1), (2, 3), (4, 5), (6, 7), (8, 9)];
 
-/// A walker from a walker file, with an `N`-dimensional state.
+/// A walker from a walker file, with an `N`-dimensional state: its mechanism driven by the
+/// actuators the file names.
+pub type MechWalker<const N: usize> = Actuated<MechPlant<N>, FileDrive>;
+
+impl<const N: usize> MechWalker<N> {
+    /// Build from a parsed file and parameter values; `N` must be the file's dimension.
+    pub fn new(file: Arc<WalkerFile>, params: Params) -> Result<Self> {
+        let base = MechPlant::new(file, params)?;
+        let law = FileDrive::of(&base);
+        Ok(Actuated { base, law })
+    }
+
+    /// The walker with the file's default parameters.
+    pub fn with_defaults(file: Arc<WalkerFile>) -> Result<Self> {
+        let p = Params::defaults(file.name, file.specs);
+        Self::new(file, p)
+    }
+}
+
+/// A walker file's mechanism, without the actuators that act through its input ports. The
+/// torso's gains (`model.torso`), the hip law (`model.hip_control`) and the push-off
+/// (`pushoff`) are the file's description of its actuators, which [`FileDrive`] applies; the
+/// plant's own dynamics are passive.
 #[derive(Clone, Debug)]
-pub struct MechWalker<const N: usize> {
+pub struct MechPlant<const N: usize> {
     file: Arc<WalkerFile>,
     params: Params,
     pub model: Model,
     pub validity: Validity,
     /// The push-off, if the file has one and its impulse is not zero.
     pub pushoff: Option<Pushoff>,
+    /// For each coordinate, the link its generalized force acts on: of the links it turns, the
+    /// one nearest the hip (the stance thigh for a kneed stance leg), as a hip or torso
+    /// torque does.
+    force_link: [usize; mech::MAX_COORDS],
 }
 
-impl<const N: usize> MechWalker<N> {
+impl<const N: usize> MechPlant<N> {
     /// Build from a parsed file and parameter values; `N` must be the file's dimension.
     pub fn new(file: Arc<WalkerFile>, params: Params) -> Result<Self> {
         if file.dim != N {
@@ -81,13 +120,11 @@ impl<const N: usize> MechWalker<N> {
         if let Some(h) = file.hip_law(&params)? {
             model.hip_control = Some(HipControl::energy_constraint(&model, h.virtual_slope, h.max_torque));
         }
-        Ok(MechWalker { file, params, model, validity, pushoff })
-    }
-
-    /// The walker with the file's default parameters.
-    pub fn with_defaults(file: Arc<WalkerFile>) -> Result<Self> {
-        let p = Params::defaults(file.name, file.specs);
-        Self::new(file, p)
+        let mut force_link = [0; mech::MAX_COORDS];
+        for k in 0..model.nl() {
+            force_link[model.angle_of[k]] = k;
+        }
+        Ok(MechPlant { file, params, model, validity, pushoff, force_link })
     }
 
     pub fn file(&self) -> &WalkerFile {
@@ -107,50 +144,80 @@ impl<const N: usize> MechWalker<N> {
         (s[0] * n[0] + s[1] * n[1], s[0] * t[0] + s[1] * t[1])
     }
 
-    /// Ground reaction force (tangential forward, normal) on the stance foot.
-    pub fn ground_reaction<D: Real>(&self, mode: usize, x: &[D; N]) -> [D; 2] {
-        let f = mech::ground_force(&self.model, mode, &mech::motion(&self.model, mode, x));
+    /// The applied generalized forces `u` on the coordinates as torques on the link angles
+    /// (each coordinate's on its link nearest the hip), for [`mech::motion_with`].
+    pub fn link_torques<D: Real>(&self, u: &[D]) -> [D; MAX_LINKS] {
+        let mut q = [c::<D>(0.0); MAX_LINKS];
+        for (i, &ui) in u.iter().enumerate() {
+            q[self.force_link[i]] = ui;
+        }
+        q
+    }
+
+    /// Ground reaction force (tangential forward, normal) on the stance foot, with the applied
+    /// forces `u` on the coordinates (empty: the passive mechanism).
+    pub fn ground_reaction<D: Real>(&self, mode: usize, x: &[D; N], u: &[D]) -> [D; 2] {
+        let m = mech::motion_with(&self.model, mode, x, &self.link_torques(u));
+        let f = mech::ground_force(&self.model, mode, &m);
         let (t, n) = mech::slope_axes(&self.model);
         [f[0] * t[0] + f[1] * t[1], f[0] * n[0] + f[1] * n[1]]
     }
 
-    /// The stance knee's locking torque (> 0: the stop holds the knee straight).
-    pub fn stance_knee_torque<D: Real>(&self, mode: usize, x: &[D; N]) -> D {
+    /// The stance knee's locking torque (> 0: the stop holds the knee straight), with the
+    /// applied forces `u`.
+    pub fn stance_knee_torque<D: Real>(&self, mode: usize, x: &[D; N], u: &[D]) -> D {
         match self.model.knees {
             Some(k) => {
-                let d = mech::accelerations(&self.model, mode, x);
+                let d = mech::accelerations_with(&self.model, mode, x, &self.link_torques(u));
                 -mech::joint_torque_residual(&self.model, mode, &d, k.stance_thigh)
             }
             None => c(f64::NAN),
         }
     }
 
-    /// The swing knee's locking torque in the knee-locked phase (NaN while it swings free).
-    pub fn swing_knee_torque(&self, mode: usize, x: &[f64; N]) -> f64 {
+    /// The swing knee's locking torque in the knee-locked phase (NaN while it swings free),
+    /// with the applied forces `u`.
+    pub fn swing_knee_torque(&self, mode: usize, x: &[f64; N], u: &[f64]) -> f64 {
         match self.model.knees {
             Some(k) if mode == 1 => {
-                let d = mech::accelerations(&self.model, mode, x);
+                let d = mech::accelerations_with(&self.model, mode, x, &self.link_torques(u));
                 mech::joint_torque_residual(&self.model, mode, &d, k.swing_shank)
             }
             _ => f64::NAN,
         }
     }
 
-    /// Heel strike from `mode`, after the push-off if there is one.
-    pub fn heel_strike<D: Real>(&self, mode: usize, x: &[D; N]) -> ([D; N], mech::ImpactResult<D>) {
-        match &self.pushoff {
-            Some(p) => p.heel_strike(&self.model, mode, x),
+    /// Heel strike from `mode`, with the world impulse `push` at the hip in the same instant
+    /// (a push-off) if there is one.
+    pub fn heel_strike<D: Real>(
+        &self,
+        mode: usize,
+        x: &[D; N],
+        push: Option<[D; 2]>,
+    ) -> ([D; N], mech::ImpactResult<D>) {
+        match push {
+            Some(p) => mech::heel_strike_pushed(&self.model, mode, x, Some((&self.model.hip, p))),
             None => mech::heel_strike(&self.model, mode, x),
         }
     }
 
-    fn lifts_off(&self, mode: usize, x: &[f64; N]) -> bool {
-        let (_, r) = self.heel_strike(mode, x);
+    fn lifts_off(&self, mode: usize, x: &[f64; N], push: Option<[f64; 2]>) -> bool {
+        let (_, r) = self.heel_strike(mode, x, push);
         r.trailing_normal_velocity > 0.0 && r.impulse_normal(&self.model) > 0.0
     }
 
     fn force_unit(&self) -> &'static str {
         if self.file.scaled { "M g" } else { "N" }
+    }
+
+    /// The unit of a torque.
+    pub fn torque_unit(&self) -> &'static str {
+        if self.file.scaled { "M g l" } else { "N m" }
+    }
+
+    /// The last mode, the one that ends at heel strike.
+    fn impact_mode(&self) -> usize {
+        self.mode_names().len() - 1
     }
 }
 
@@ -162,7 +229,7 @@ impl<D: Real> mech::ImpactResult<D> {
     }
 }
 
-impl<const N: usize> Walker<N> for MechWalker<N> {
+impl<const N: usize> Walker<N> for MechPlant<N> {
     fn name(&self) -> &'static str {
         self.file.name
     }
@@ -208,64 +275,11 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
         let th_new = pre[m.angle_of[m.swing_foot_link]];
         ahead + m.radius * (th_root - th_new)
     }
-    /// The file's seeds, else compass-like guesses (Goswami 1998's two gaits at 3 degrees,
-    /// scaled by slope^(1/3)). With a push-off, both, and the guesses also at longer steps: its
-    /// work `P^2 / 2 M` over a step of about `0.4 l` acts like a slope (as `compass.rs`).
     fn gait_seeds(&self) -> Vec<[f64; N]> {
-        let from_file = || self.file.seeds.iter().map(|s| std::array::from_fn(|i| s[i])).collect::<Vec<_>>();
-        if !self.file.seeds.is_empty() && self.pushoff.is_none() {
-            return from_file();
-        }
-        // a virtual slope powers the walker like a real one
-        let m = &self.model;
-        let gm = m.slope;
-        let w = (m.gravity / m.leg_length()).sqrt();
-        let (push, scales): (f64, &[f64]) = match &self.pushoff {
-            Some(p) => {
-                let total = m.total_mass();
-                let work = p.impulse * p.impulse / (2.0 * total);
-                (work / (total * m.gravity * 0.4 * m.leg_length()), &[1.0, 1.5, 2.0, 3.0])
-            }
-            None => (0.0, &[1.0]),
-        };
-        let effective = gm + m.hip_control.map_or(0.0, |h| h.virtual_slope);
-        let s = ((effective.abs() + push) / 0.052_359_877_559_829_89).cbrt().max(0.05);
-        let n = m.n;
-        let mut seeds = if self.pushoff.is_some() { from_file() } else { Vec::new() };
-        for spread in scales {
-            for (alpha, k1, k2) in
-                [(0.271, 1.29, 0.44), (0.257, 1.50, 0.886), (0.30, 1.2, 0.3), (0.22, 1.6, 1.2)]
-            {
-                let a = alpha * s * spread;
-                let mut x = [0.0; N];
-                x[0] = gm - a;
-                x[1] = gm + a;
-                x[n] = k1 * a * w;
-                x[n + 1] = k2 * a * w;
-                if m.knees.is_some() {
-                    x[2] = x[1] - m.knee_stop;
-                    x[n + 2] = x[n + 1];
-                }
-                if let Some(t) = &m.torso {
-                    x[m.angle_of[t.torso]] = t.angle;
-                }
-                seeds.push(x);
-            }
-        }
-        seeds
+        self.gait_seeds_driven(&SeedHint::default())
     }
     fn step_time_limit(&self) -> f64 {
         10.0 * (self.model.leg_length() / self.model.gravity).sqrt()
-    }
-    /// The hip law's work `zeta (x_g(pre) - x_g(start))` (Asano's energy constraint, exact
-    /// while the torque is within its bound; a step that reached the bound shows the shortfall
-    /// in the energy balance's imbalance). The torso's PD torque has no closed form: its power
-    /// is integrated along the step (`HybridModel::actuator_power`).
-    fn swing_work(&self, start: &[f64; N], pre: &[f64; N]) -> f64 {
-        match &self.model.hip_control {
-            Some(h) => h.work(&self.model, start, pre),
-            None => 0.0,
-        }
     }
     fn mass_points<D: Real>(&self, x: &[D; N]) -> Vec<(f64, [D; 2])> {
         let f = mech::frames(&self.model, 0, x);
@@ -292,37 +306,19 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
     }
     fn sample_columns(&self) -> Vec<String> {
         let (fu, l) = (self.force_unit(), self.units().length);
-        let tq = if self.file.scaled { "M g l" } else { "N m" };
-        let mut cols = vec![
+        let tq = self.torque_unit();
+        vec![
             format!("grf_tangential [{fu}]"),
             format!("grf_normal [{fu}]"),
             "friction_needed [1]".into(),
             format!("swing_clearance [{l}]"),
             format!("stance_knee_torque [{tq}]"),
             format!("swing_knee_torque [{tq}]"),
-        ];
-        if self.model.hip_control.is_some() {
-            cols.push(format!("hip_torque [{tq}]"));
-            cols.push("hip_torque_saturated [1]".into());
-        }
-        cols
+        ]
     }
+    /// The passive mechanism's (`ForceInput::sample_values_with_forces` with the forces).
     fn sample_values(&self, mode: usize, x: &[f64; N]) -> Vec<f64> {
-        let f = self.ground_reaction(mode, x);
-        let mut values = vec![
-            f[0],
-            f[1],
-            (f[0] / f[1]).abs(),
-            self.swing_foot(x).0,
-            self.stance_knee_torque(mode, x),
-            self.swing_knee_torque(mode, x),
-        ];
-        if let Some(h) = &self.model.hip_control {
-            let u = h.torque_at(&self.model, mode, x);
-            values.push(u.torque);
-            values.push(if u.saturated { 1.0 } else { 0.0 });
-        }
-        values
+        self.samples(mode, x, &[])
     }
     /// For straight legs without a torso, McGeer's names (McGeer 1991, Table 1): the mode whose
     /// eigenvector is mostly the swing leg's rate is "swing"; of the other two, the one
@@ -378,47 +374,17 @@ impl<const N: usize> Walker<N> for MechWalker<N> {
         names[sp] = "speed".into();
         names
     }
-    /// The heel-strike impulse on the leading foot and the trailing foot's lift-off speed;
-    /// with a push-off also its normal component at the trailing foot and its work.
+    /// The heel-strike impulse on the leading foot and the trailing foot's lift-off speed
+    /// (`ImpulseInput::impact_columns_with` for a push-off's).
     fn impact_columns(&self) -> Vec<String> {
-        let u = self.units();
-        let imp = if self.file.scaled { "M sqrt(g l)" } else { "N s" };
-        let mut cols = vec![
-            format!("heel_impulse_tangential [{imp}]"),
-            format!("heel_impulse_normal [{imp}]"),
-            format!("trailing_foot_normal_velocity [{}/{}]", u.length, u.time),
-        ];
-        if self.pushoff.is_some() {
-            cols.push(format!("pushoff_normal [{imp}]"));
-            cols.push(format!("pushoff_work [{}]", u.energy));
-        }
-        cols
+        self.impact_columns_with([false, false])
     }
     fn impact_values(&self, mode: usize, pre: &[f64; N]) -> Vec<f64> {
-        let (_, r) = self.heel_strike(mode, pre);
-        let (t, n) = mech::slope_axes(&self.model);
-        let mut vals = vec![
-            r.impulse[0] * t[0] + r.impulse[1] * t[1],
-            r.impulse[0] * n[0] + r.impulse[1] * n[1],
-            r.trailing_normal_velocity,
-        ];
-        if let Some(p) = &self.pushoff {
-            vals.push(p.normal(&self.model, mode, pre));
-            vals.push(p.work(&self.model, mode, pre));
-        }
-        vals
+        self.impact_values_with(mode, pre, &Impulses::none())
     }
-    /// `P d . v_h- + Pi^T M_f^-1 Pi / 2` of the push-off (`mech/pushoff.rs`); 0 without one.
-    fn impulse_work(&self, pre: &[f64; N]) -> f64 {
-        let mode = self.mode_names().len() - 1;
-        self.pushoff.map_or(0.0, |p| p.work(&self.model, mode, pre))
-    }
-    /// With a push-off: the heel-strike impulse presses on the ground and the push-off pushes
-    /// (McGeer 1991, Sec. 4); `None` for the passive walker.
-    fn impact_admissible(&self, pre: &[f64; N]) -> Option<bool> {
-        let p = self.pushoff?;
-        let mode = self.mode_names().len() - 1;
-        let (_, r) = self.heel_strike(mode, pre);
-        Some(r.impulse_normal(&self.model) > 0.0 && p.normal(&self.model, mode, pre) >= 0.0)
+    /// None: the passive walker's impact is always admissible; a push-off's checks are
+    /// `ImpulseInput::impact_admissible_with`.
+    fn impact_admissible(&self, _pre: &[f64; N]) -> Option<bool> {
+        None
     }
 }
