@@ -112,8 +112,10 @@ fn the_file_actuators_composed_by_hand_are_the_file_walker() {
         let w = walker4("roundfoot", &set);
         let passive = walker4("roundfoot", &[]);
         assert!(w.pushoff.is_some() && passive.pushoff.is_none());
-        let hand =
-            Actuated { base: passive.base.clone(), law: PushoffImpulse { size: PushoffSize::Impulse(p), angle: beta } };
+        let hand = Actuated {
+            base: passive.base.clone(),
+            law: PushoffImpulse { size: PushoffSize::Impulse(p), angle: beta },
+        };
         for x in states::<4>(20) {
             same_walker(&w, &hand, &x, "roundfoot with a push-off");
         }
@@ -121,8 +123,10 @@ fn the_file_actuators_composed_by_hand_are_the_file_walker() {
     }
     let w = walker6("chen-kneed", &["pushoff=0.02"]);
     let passive = walker6("chen-kneed", &[]);
-    let hand =
-        Actuated { base: passive.base.clone(), law: PushoffImpulse { size: PushoffSize::Impulse(0.02), angle: 0.0 } };
+    let hand = Actuated {
+        base: passive.base.clone(),
+        law: PushoffImpulse { size: PushoffSize::Impulse(0.02), angle: 0.0 },
+    };
     for x in states::<6>(20) {
         same_walker(&w, &hand, &x, "chen-kneed with a push-off");
     }
@@ -257,6 +261,8 @@ fn a_file_walker_with_actuators_keeps_every_check() {
     assert_eq!(w.law.torso().map(|t| t.kp), Some(7.0));
     let f = FileDrive::of(&w.base);
     assert_eq!(f.torso(), w.law.torso());
-    assert!(walker4("roundfoot", &["pushoff=0.1"]).with_param("pushoff", 0.0).unwrap().law.pushoff().is_none());
+    assert!(
+        walker4("roundfoot", &["pushoff=0.1"]).with_param("pushoff", 0.0).unwrap().law.pushoff().is_none()
+    );
     assert!(w.hip_coords() == Some((0, 1)) && w.torso_coords() == Some((2, 0)));
 }

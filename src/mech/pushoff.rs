@@ -93,7 +93,12 @@ pub fn push_work<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N
 }
 
 /// The two terms of [`push_work`]: `p . v_h-` and `Pi^T M_f^-1 Pi / 2`.
-pub fn push_work_terms<D: Real, const N: usize>(model: &Model, phase: usize, x: &[D; N], p: [D; 2]) -> (D, D) {
+pub fn push_work_terms<D: Real, const N: usize>(
+    model: &Model,
+    phase: usize,
+    x: &[D; N],
+    p: [D; 2],
+) -> (D, D) {
     let f = frames(model, phase, x);
     let n = model.n;
     let nl = model.nl();

@@ -5,10 +5,10 @@
 
 use super::MechPlant;
 use crate::hybrid::{Guard, GuardEffect, HybridModel};
-use crate::walkers::input::ForceInput;
 use crate::mech;
 use crate::num::Direction;
 use crate::real::{Real, c};
+use crate::walkers::input::ForceInput;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {

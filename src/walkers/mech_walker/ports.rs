@@ -125,7 +125,13 @@ impl<const N: usize> ForceInput<N> for MechPlant<N> {
 
 impl<const N: usize> ImpulseInput<N> for MechPlant<N> {
     /// Heel strike with the impulse at the hip; knee strike takes none.
-    fn reset_with_impulses<D: Real>(&self, mode: usize, guard: usize, x: &[D; N], imp: &Impulses<D>) -> [D; N] {
+    fn reset_with_impulses<D: Real>(
+        &self,
+        mode: usize,
+        guard: usize,
+        x: &[D; N],
+        imp: &Impulses<D>,
+    ) -> [D; N] {
         self.reset_pushed(mode, guard, x, Self::push(imp))
     }
     /// `(cos(beta) e + sin(beta) f)` with `e` from the trailing foot's contact point to the
@@ -137,7 +143,8 @@ impl<const N: usize> ImpulseInput<N> for MechPlant<N> {
     }
     /// `A = Pi^T M_f^-1 Pi / 2` and `B = d . v_h-` of the unit impulse (`mech/pushoff.rs`).
     fn hip_impulse_work<D: Real>(&self, x: &[D; N], angle: f64) -> (D, D) {
-        let (linear, half) = mech::push_work_terms(&self.model, self.impact_mode(), x, self.unit_push(x, angle));
+        let (linear, half) =
+            mech::push_work_terms(&self.model, self.impact_mode(), x, self.unit_push(x, angle));
         (half, linear)
     }
     /// `P^2 / 2 M`, the work on the walker's mass alone.
@@ -187,7 +194,13 @@ impl<const N: usize> ImpulseInput<N> for MechPlant<N> {
         Some(r.impulse_normal(&self.model) > 0.0 && p[0] * n[0] + p[1] * n[1] >= 0.0)
     }
     /// Heel strike needs the trailing foot to leave the ground after the push-off.
-    fn guard_enabled_with(&self, mode: usize, guard: usize, x: &[f64; N], impulses: impl Fn() -> Impulses<f64>) -> bool {
+    fn guard_enabled_with(
+        &self,
+        mode: usize,
+        guard: usize,
+        x: &[f64; N],
+        impulses: impl Fn() -> Impulses<f64>,
+    ) -> bool {
         self.guard_enabled_pushed(mode, guard, x, || Self::push(&impulses()))
     }
 }
