@@ -85,6 +85,9 @@ pub enum AmblerError {
     BadDesign { message: String },
     #[error("contour grid, {axis}: {message}")]
     BadGrid { axis: String, message: String },
+    /// A grid axis `NAME:LO:HI` that cannot be read (the message names the flag).
+    #[error("{message}")]
+    BadAxis { message: String },
     #[error("cannot read the walker file '{path}': {reason}")]
     WalkerFileUnreadable { path: String, reason: String },
     #[error("{file}:{line}: field '{field}': {message}")]

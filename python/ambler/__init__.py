@@ -13,7 +13,7 @@ figures inline in Jupyter (``_repr_svg_`` / ``_repr_html_``).
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping, Sequence, TypedDict, Unpack
 
 import numpy as np
 
@@ -30,7 +30,10 @@ __all__ = [
     "Basin",
     "Bifurcation",
     "ComputationError",
+    "Contour",
+    "ContourFamily",
     "Control",
+    "DiagramOptions",
     "Figure",
     "Gait",
     "GaitSide",
@@ -311,6 +314,65 @@ class Basin(_Figures):
         return f"Basin({self.x_variable} x {self.y_variable}, {self.outcome.size} cells)"
 
 
+class ContourFamily:
+    """One gait family of a contour map: arrays of shape ``(ny, nx)`` (``state``:
+    ``(ny, nx, len(state_names))``), NaN (or ``False``, ``None``) where the family has no gait;
+    ``admissible`` is ``None`` where the walker has no impulses to judge."""
+
+    def __init__(self, name: str, d: dict[str, Any], shape: tuple[int, int]):
+        self.name = name
+        self.found = np.array(d["found"], dtype=bool).reshape(shape)
+        self.period: np.ndarray = d["period"]
+        self.step_length: np.ndarray = d["step_length"]
+        self.speed: np.ndarray = d["speed"]
+        self.state: np.ndarray = d["state"]
+        self.stable = np.array(d["stable"], dtype=bool).reshape(shape)
+        self.impulse_work: np.ndarray = d["impulse_work"]
+        self.collision_loss: np.ndarray = d["collision_loss"]
+        self.admissible = np.array(d["admissible"], dtype=object).reshape(shape)
+
+    def __repr__(self) -> str:
+        return f"ContourFamily({self.name!r}, found in {int(self.found.sum())} of {self.found.size} cells)"
+
+
+class Contour(_Figures):
+    """Every gait over a grid of two parameters (``ambler contour``, McGeer 1991 Fig. 14).
+
+    Row ``j`` is ``y[j]``, column ``i`` is ``x[i]``; ``families`` maps each gait family's name
+    to its :class:`ContourFamily`, in order of the cells it covers; ``csv`` is the text of
+    ``ambler contour --out``; ``figures`` the maps of ``--plot`` (speed, period and start
+    angle of each family).
+    """
+
+    def __init__(self, d: dict[str, Any]):
+        self.x_param: str = d["x_param"]
+        self.y_param: str = d["y_param"]
+        self.x: np.ndarray = d["x"]
+        self.y: np.ndarray = d["y"]
+        self.state_names: list[str] = d["state_names"]
+        shape = (len(self.y), len(self.x))
+        self.families = {n: ContourFamily(n, g, shape) for n, g in zip(d["families"], d["gaits"])}
+        self.csv: str = d["csv"]
+        self.figures = [Figure(n, svg) for n, svg in d["figures"]]
+
+    def __eq__(self, other: object) -> bool:
+        # the CSV holds every number of every cell in its shortest exact form
+        return (
+            isinstance(other, Contour)
+            and self.csv == other.csv
+            and np.array_equal(self.x, other.x)
+            and np.array_equal(self.y, other.y)
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return (
+            f"Contour({self.x_param} x {self.y_param}, {len(self.y)}x{len(self.x)} cells, "
+            f"families {list(self.families)})"
+        )
+
+
 class Control:
     """A controlled walk (``ambler control``): the linearised stride function at the gait
     (``b``, ``c``, ``d`` as McGeer 1991 eqs. 23-25), the controller's ``gain``, and per step the
@@ -481,17 +543,13 @@ class Walker:
         from_: float | str,
         to: float | str,
         *,
-        points: int = 101,
-        transient: int = 200,
-        keep: int = 32,
-        log: bool = False,
         figures: bool = True,
+        **options: Unpack[DiagramOptions],
     ) -> Bifurcation:
         """The brute-force bifurcation diagram (``ambler bifurcation``): walk at each of
-        ``points`` values, dropping ``transient`` steps and keeping ``keep``."""
-        return Bifurcation(
-            self._w.bifurcation(param, _number(from_), _number(to), log, int(points), int(transient), int(keep), figures)
-        )
+        ``points`` values, dropping ``transient`` steps and keeping ``keep``
+        (:class:`DiagramOptions`)."""
+        return Bifurcation(self._w.bifurcation(_diagram_args(param, from_, to, **options), figures))
 
     def basin(
         self,
@@ -508,6 +566,19 @@ class Walker:
         ``grid = (nx, ny)``, walking each cell up to ``steps`` steps; the other state variables
         from ``at`` or the stable gait. ``ambler.dask.basin`` runs the same on a cluster."""
         return Basin(self._w.basin(*_basin_args(x, y, grid, steps, at), threads, None, figures))
+
+    def contour(
+        self,
+        x: tuple[str, float | str, float | str],
+        y: tuple[str, float | str, float | str],
+        grid: tuple[int, int] = (11, 11),
+        *,
+        figures: bool = True,
+    ) -> Contour:
+        """Every gait over the parameters ``x = (name, lo, hi)`` and ``y`` on a ``grid = (nx, ny)``
+        (``ambler contour``); ends may be strings like ``"10deg"``. ``ambler.dask.contour``
+        runs the same on a cluster."""
+        return Contour(self._w.contour(*_contour_args(x, y, grid), figures))
 
     def control(
         self,
@@ -542,12 +613,47 @@ def _axis(a: tuple[str, float, float]) -> str:
     return f"{name}:{float(lo)!r}:{float(hi)!r}"
 
 
-def _basin_args(x, y, grid, steps, at) -> tuple[str, str, tuple[int, int], int, str | None]:
+class DiagramOptions(TypedDict, total=False):
+    """The sizes of a bifurcation diagram (``ambler bifurcation``'s options), for
+    :meth:`Walker.bifurcation` and ``ambler.dask.bifurcation``: ``points`` parameter values
+    (default 101), evenly spaced or, with ``log``, in geometric progression; at each,
+    ``transient`` steps dropped (200) and ``keep`` kept (32)."""
+
+    points: int
+    transient: int
+    keep: int
+    log: bool
+
+
+def _diagram_args(
+    param: str, from_: float | str, to: float | str, points: int = 101, transient: int = 200, keep: int = 32,
+    log: bool = False,
+) -> tuple[str, str, str, bool, int, int, int]:
+    """A diagram's arguments as the native module takes them (``DiagramOptions``' defaults)."""
+    return (param, _number(from_), _number(to), bool(log), int(points), int(transient), int(keep))
+
+
+def _contour_args(x, y, grid) -> tuple[str, str, tuple[int, int]]:
+    def axis(a):
+        try:
+            name, lo, hi = a
+        except (TypeError, ValueError):
+            raise ParameterError(f"an axis is (name, lo, hi), got {a!r}") from None
+        return f"{name}:{_number(lo)}:{_number(hi)}"
+
+    return axis(x), axis(y), _grid(grid)
+
+
+def _grid(grid) -> tuple[int, int]:
     try:
         nx, ny = (int(g) for g in grid)
     except (TypeError, ValueError):
         raise ParameterError(f"grid is (nx, ny), got {grid!r}") from None
-    return _axis(x), _axis(y), (nx, ny), int(steps), _state_text(at)
+    return nx, ny
+
+
+def _basin_args(x, y, grid, steps, at) -> tuple[str, str, tuple[int, int], int, str | None]:
+    return _axis(x), _axis(y), _grid(grid), int(steps), _state_text(at)
 
 
 def _rebuild(model: str, assignments: Sequence[str], integrator: str, tol: float | None) -> Walker:

@@ -3,6 +3,9 @@ functions return plain dicts that the wrappers turn into result classes."""
 
 from typing import Any
 
+# (param, from, to, log, points, transient, keep), as ambler._diagram_args gives it
+Diagram = tuple[str, str, str, bool, int, int, int]
+
 __version__: str
 
 def models() -> list[tuple[str, str, str]]: ...
@@ -30,18 +33,20 @@ def human_simulate(
 ) -> dict[str, Any]: ...
 def seven_link(
     trial: str,
-    body: str = "table3",
-    stride: int = 1,
-    strides: int = 1,
-    integrator: str = "dop853",
-    dt: float = 1e-4,
-    tol: float = 1e-8,
-    k: float | None = None,
-    c: float | None = None,
-    fit: bool = True,
-    tracked: bool = False,
-    kp: float = 2000.0,
-    kd: float = 60.0,
+    body: str,
+    stride: int,
+    strides: int,
+    integrator: str,
+    dt: float,
+    tol: float,
+    k: float | None,
+    c: float | None,
+    fit: bool,
+    tracked: bool,
+    kp: float,
+    kd: float,
+    euler_steps: bool,
+    kc_table: bool,
 ) -> dict[str, Any]: ...
 def track(
     frames: str,
@@ -51,6 +56,11 @@ def track(
     compare: str | None = None,
     set: list[str] = ...,
 ) -> dict[str, Any]: ...
+
+class ContourTask:
+    def jobs(self, ahead: int) -> list[str]: ...
+    def apply(self, outcomes: list[str]) -> None: ...
+    def result(self, figures: bool) -> dict[str, Any]: ...
 
 class Walker:
     def __init__(
@@ -80,20 +90,9 @@ class Walker:
         self, param: str, from_: str, to: str, log: bool, max_period: int, figures: bool
     ) -> dict[str, Any]: ...
     def bifurcation(
-        self,
-        param: str,
-        from_: str,
-        to: str,
-        log: bool,
-        points: int,
-        transient: int,
-        keep: int,
-        figures: bool,
-        parts: list[str] | None = None,
+        self, diagram: Diagram, figures: bool, parts: list[str] | None = None
     ) -> dict[str, Any]: ...
-    def bifurcation_plan(
-        self, param: str, from_: str, to: str, log: bool, points: int, transient: int, keep: int
-    ) -> tuple[str, list[float], list[float]]: ...
+    def bifurcation_plan(self, diagram: Diagram) -> tuple[str, list[float], list[float]]: ...
     def bifurcation_part(
         self, param: str, transient: int, keep: int, values: list[float], start: list[float]
     ) -> str: ...
@@ -119,6 +118,9 @@ class Walker:
         cells: list[str] | None,
         figures: bool,
     ) -> dict[str, Any]: ...
+    def contour(self, x: str, y: str, grid: tuple[int, int], figures: bool) -> dict[str, Any]: ...
+    def contour_task(self, x: str, y: str, grid: tuple[int, int]) -> ContourTask: ...
+    def contour_jobs(self, x: str, y: str, grid: tuple[int, int], jobs: list[str]) -> list[str]: ...
     def control(
         self,
         inputs: list[str],

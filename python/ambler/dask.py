@@ -1,7 +1,8 @@
-"""Basins of attraction and bifurcation diagrams on a Dask cluster (``dask.distributed``).
+"""Basins of attraction, bifurcation diagrams and contour maps on a Dask cluster
+(``dask.distributed``).
 
-The work is cut into tiles, one task each, that run the same library code as ``ambler basin``
-and ``ambler bifurcation``; the assembled result is the single-machine one bit for bit,
+The work is cut into tiles, one task each, that run the same library code as ``ambler basin``,
+``ambler bifurcation`` and ``ambler contour``; the assembled result is the single-machine one bit for bit,
 whatever the number of workers or the order in which tiles finish. With ``directory``, each
 tile is written there as it finishes (``tile-NNNNNN.json``, whole or not at all), beside
 ``plan.json`` describing the run: running the same call again computes only the tiles that
@@ -11,7 +12,10 @@ A basin's tiles are consecutive ranges of its cells (row-major), which are indep
 they run in parallel. A bifurcation diagram's tiles are consecutive ranges of its parameter
 values; each value walks from the attractor the value before it left, so each tile starts
 from the state its predecessor ends in, and the tiles run one after another (on whichever
-worker is free): the diagram gains resumption and remote workers, not parallel speed.
+worker is free): the diagram gains resumption and remote workers, not parallel speed. A
+contour map's tiles are the jobs of one round of the library's ``ContourRun`` (a wave of a
+gait family's flood over the grid, or gait searches run ahead), which are independent; the
+rounds run one after another.
 
     from dask.distributed import Client
     client = Client("tcp://scheduler:8786")      # or Client(LocalCluster(n_workers=2))
@@ -28,11 +32,21 @@ import json
 import os
 import pathlib
 import tempfile
-from typing import Any, Mapping
+from typing import Any, Mapping, Unpack
 
-from . import Basin, Bifurcation, ParameterError, Walker, _basin_args, _number
+from . import (
+    Basin,
+    Bifurcation,
+    Contour,
+    DiagramOptions,
+    ParameterError,
+    Walker,
+    _basin_args,
+    _contour_args,
+    _diagram_args,
+)
 
-__all__ = ["basin", "bifurcation", "tile_ranges"]
+__all__ = ["basin", "bifurcation", "contour", "tile_ranges"]
 
 
 def tile_ranges(cells: int, tiles: int, what: str = "cells") -> list[tuple[int, int]]:
@@ -92,6 +106,12 @@ class _TileStore:
         if self.folder is None:
             return {}
         return {i: self._path(i).read_text(encoding="utf-8") for i in range(count) if self._path(i).exists()}
+
+    def get(self, i: int) -> str | None:
+        """Tile ``i``'s text, if written."""
+        if self.folder is None or not self._path(i).exists():
+            return None
+        return self._path(i).read_text(encoding="utf-8")
 
     def save(self, i: int, text: str) -> None:
         if self.folder is not None:
@@ -162,20 +182,17 @@ def bifurcation(
     from_: float | str,
     to: float | str,
     *,
-    points: int = 101,
-    transient: int = 200,
-    keep: int = 32,
-    log: bool = False,
     tiles: int | None = None,
     directory: str | os.PathLike | None = None,
     figures: bool = True,
+    **options: Unpack[DiagramOptions],
 ) -> Bifurcation:
     """:meth:`ambler.Walker.bifurcation` with its values walked as ``tiles`` tasks on the Dask
     ``client``'s cluster (default: about 10 values a tile), each from the attractor the tile
     before it left, tiles written to ``directory`` as they finish and read back from there
     when the run is repeated."""
-    args = (param, _number(from_), _number(to), bool(log), int(points), int(transient), int(keep))
-    gait, start, values = walker._w.bifurcation_plan(*args)
+    args = _diagram_args(param, from_, to, **options)
+    gait, start, values = walker._w.bifurcation_plan(args)
     ranges = tile_ranges(len(values), tiles if tiles is not None else max(1, -(-len(values) // 10)), "values")
     plan = {
         "walker": walker.cli_args,
@@ -199,4 +216,59 @@ def bifurcation(
         before = client.submit(_part, walker, param, args[5], args[6], values[a:b], before, pure=False)
         futures[before] = i
     ordered = _gather(store, futures, texts, len(ranges))
-    return Bifurcation(walker._w.bifurcation(*args, figures, ordered))
+    return Bifurcation(walker._w.bifurcation(args, figures, ordered))
+
+
+def _contour_tile(walker: Walker, args: tuple, jobs: list[str]) -> str:
+    """One task of a contour map: a round's ``jobs`` computed on a worker, as JSON text
+    ``{"jobs": [...], "outcomes": [...]}``."""
+    return json.dumps({"jobs": jobs, "outcomes": walker._w.contour_jobs(*args, jobs)})
+
+
+def contour(
+    client: Any,
+    walker: Walker,
+    x: tuple[str, float | str, float | str],
+    y: tuple[str, float | str, float | str],
+    grid: tuple[int, int] = (11, 11),
+    *,
+    tiles: int = 8,
+    directory: str | os.PathLike | None = None,
+    figures: bool = True,
+) -> Contour:
+    """:meth:`ambler.Walker.contour` computed in rounds on the Dask ``client``'s cluster, each
+    round cut into at most ``tiles`` tasks; tiles written to ``directory`` as they finish and
+    read back from there when the run is repeated.
+
+    The library cuts the map into rounds of independent jobs (``ambler::gait::ContourRun``):
+    each wave of a gait family's flood over the grid, or up to ``tiles`` gait searches in the
+    cells no gait has reached, run ahead of their turn. The client asks for a round, its jobs
+    run as tasks, their outcomes come back in order, and the next round follows; the map is
+    the one-call map bit for bit, whatever the number of workers or the order tasks finish in.
+    """
+    if isinstance(tiles, bool) or not isinstance(tiles, int) or not 1 <= tiles <= 10_000:
+        raise ParameterError(f"tiles {tiles!r} is outside its valid range [1, 10000]")
+    args = _contour_args(x, y, grid)
+    task = walker._w.contour_task(*args)
+    plan = {"walker": walker.cli_args, "x": args[0], "y": args[1], "grid": list(args[2]), "tiles": tiles}
+    store = _TileStore(directory, plan, "contour map")
+    from dask.distributed import as_completed
+
+    done = 0
+    while jobs := task.jobs(tiles):
+        ranges = tile_ranges(len(jobs), min(tiles, len(jobs)), "jobs")
+        texts: dict[int, str] = {}
+        futures = {}
+        for t, (a, b) in enumerate(ranges, start=done):
+            saved = store.get(t)
+            if saved is not None and json.loads(saved)["jobs"] == jobs[a:b]:
+                texts[t] = saved
+            else:
+                futures[client.submit(_contour_tile, walker, args, jobs[a:b], pure=False)] = t
+        for f in as_completed(list(futures)):
+            t = futures[f]
+            texts[t] = f.result()
+            store.save(t, texts[t])
+        task.apply([o for t in range(done, done + len(ranges)) for o in json.loads(texts[t])["outcomes"]])
+        done += len(ranges)
+    return Contour(task.result(figures))

@@ -196,6 +196,15 @@ class SevenLink:
         self.fit: tuple[tuple[float, float], tuple[float, float]] | None = d["fit"]
         self.prescribed = SevenLinkRun(d["prescribed"])
         self.tracked: SevenLinkRun | None = None if d["tracked"] is None else SevenLinkRun(d["tracked"])
+        #: asked for with ``euler_steps``: the dop853 reference's steps, and per Euler step
+        #: (step [s], RMS vertical force error [BW] or None, why the run failed or None)
+        self.euler_steps: tuple[int, list[tuple[float, float | None, str | None]]] | None = d["euler_steps"]
+        #: asked for with ``kc_table``: per (k [N/m], c [N s/m]) per sphere, the right foot's
+        #: (first max, minimum, second max) vertical force (None without a two-humped stance),
+        #: the largest total vertical force and its RMS against the plates, in body weights
+        self.kc_table: list[tuple[float, float, tuple[float, float, float] | None, float, float]] | None = d[
+            "kc_table"
+        ]
 
     def __repr__(self) -> str:
         runs = "prescribed and tracked" if self.tracked is not None else "prescribed"
@@ -217,13 +226,19 @@ def seven_link(
     tracked: bool = False,
     kp: float = 2000.0,
     kd: float = 60.0,
+    euler_steps: bool = False,
+    kc_table: bool = False,
 ) -> SevenLink:
     """The seven-link model of seed 001 with spring-damper feet on a C3D trial's stride, as
     ``ambler human seven-link TRIAL`` with the same options: ``body`` (``"table3"``,
     ``"winter"`` or a TOML body file), ``stride`` (0 the first whole one), ``strides`` (1 to
     20), ``integrator`` (``"euler"``, ``"rk4"``, ``"dopri5"``, ``"dop853"``) with ``dt`` [s] or
     ``tol``, the contact's ``k`` [N/m] and ``c`` [N s/m] per sphere, ``fit=False`` for
-    ``--no-fit``, ``tracked=True`` for the torque-driven run with PD gains ``kp``, ``kd``."""
+    ``--no-fit``, ``tracked=True`` for the torque-driven run with PD gains ``kp``, ``kd``;
+    ``euler_steps=True`` (``--euler-steps``) for Euler's error at steps from 2.5 ms down
+    against dop853 at tolerance 1e-10, ``kc_table=True`` (``--kc-table``) for the vertical
+    force over nine pairs of the contact's k and c (:attr:`SevenLink.euler_steps`,
+    :attr:`SevenLink.kc_table`)."""
     return SevenLink(
         _ambler.seven_link(
             os.fspath(trial),
@@ -239,5 +254,7 @@ def seven_link(
             bool(tracked),
             float(kp),
             float(kd),
+            bool(euler_steps),
+            bool(kc_table),
         )
     )

@@ -69,6 +69,7 @@ pub fn from_ambler(e: AmblerError) -> PyErr {
         | BadFoothold { .. }
         | BadTerrain { .. }
         | BadGrid { .. }
+        | BadAxis { .. }
         | WalkerFile { .. } => parameter(message),
         WalkerFileUnreadable { .. } => walker_file(message),
         _ => computation(message),

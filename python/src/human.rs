@@ -201,11 +201,9 @@ fn seven_link_run<'py>(py: Python<'py>, run: &SevenLinkRun, r: &Run) -> PyResult
 }
 
 /// `ambler human seven-link TRIAL` with the same options, as a dict: the model, the stride,
-/// the fit of the feet, and the prescribed run (and the tracked one with `tracked`).
+/// the fit of the feet, and the prescribed run (and the tracked one with `tracked`). Every
+/// argument is given: the defaults are `ambler.seven_link`'s (`ambler/human.py`).
 #[pyfunction]
-#[pyo3(signature = (trial, body = "table3".to_string(), stride = 1, strides = 1,
-                    integrator = "dop853".to_string(), dt = 1e-4, tol = 1e-8, k = None, c = None,
-                    fit = true, tracked = false, kp = 2000.0, kd = 60.0))]
 #[allow(clippy::too_many_arguments)]
 pub fn seven_link<'py>(
     py: Python<'py>,
@@ -222,9 +220,26 @@ pub fn seven_link<'py>(
     tracked: bool,
     kp: f64,
     kd: f64,
+    euler_steps: bool,
+    kc_table: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let request =
-        SevenLinkRequest { trial, body, stride, strides, integrator, dt, tol, k, c, fit, tracked, kp, kd };
+    let request = SevenLinkRequest {
+        trial,
+        body,
+        stride,
+        strides,
+        integrator,
+        dt,
+        tol,
+        k,
+        c,
+        fit,
+        tracked,
+        kp,
+        kd,
+        euler_steps,
+        kc_table,
+    };
     let run = py.detach(|| seven_link_trial(&request)).map_err(from_human)?;
     let (sl, motion) = (&run.model, &run.motion);
     let d = PyDict::new(py);
@@ -251,5 +266,22 @@ pub fn seven_link<'py>(
         None => None,
     };
     d.set_item("tracked", tracked)?;
+    // `--euler-steps`: (step [s], RMS vertical force error [BW] or None, why it failed or None)
+    let euler = run.euler_steps.as_ref().map(|e| {
+        let steps: Vec<(f64, Option<f64>, Option<String>)> =
+            e.steps.iter().map(|s| (s.dt, s.rms_bw.as_ref().ok().copied(), s.rms_bw.as_ref().err().cloned())).collect();
+        (e.reference_steps, steps)
+    });
+    d.set_item("euler_steps", euler)?;
+    // `--kc-table`: (k, c, (first max, minimum, second max) or None, largest, plates RMS) [BW]
+    let kc = run.kc_table.as_ref().map(|rows| {
+        rows.iter()
+            .map(|r| {
+                let h = r.humps.map(|h| (h.first_max.1, h.minimum.1, h.second_max.1));
+                (r.k, r.c, h, r.largest_bw, r.plates_rms_bw)
+            })
+            .collect::<Vec<_>>()
+    });
+    d.set_item("kc_table", kc)?;
     Ok(d)
 }

@@ -4,6 +4,7 @@
 //! command with the same inputs, so the numbers are the command line's, bit for bit.
 
 mod analyses;
+mod contour;
 mod convert;
 mod errors;
 mod gait;
@@ -180,41 +181,21 @@ impl Walker {
 
     /// The brute-force bifurcation diagram, computed here, or assembled from `parts` (the JSON
     /// texts of consecutive parts from `bifurcation_part`, in order) when given.
-    #[pyo3(signature = (param, from_, to, log, points, transient, keep, figures, parts = None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (diagram, figures, parts = None))]
     fn bifurcation<'py>(
         &self,
         py: Python<'py>,
-        param: &str,
-        from_: &str,
-        to: &str,
-        log: bool,
-        points: usize,
-        transient: usize,
-        keep: usize,
+        diagram: Diagram,
         figures: bool,
         parts: Option<Vec<String>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let a = analyses::DiagramArgs { param, range: (from_, to), log, points, transient, keep };
-        analyses::bifurcation(py, self, &a, parts, figures)
+        analyses::bifurcation(py, self, &diagram.args(), parts, figures)
     }
 
     /// The gait walked from, its state and the parameter values of a bifurcation diagram: the
     /// gait search's part of it, done once for all its parts.
-    #[allow(clippy::too_many_arguments)]
-    fn bifurcation_plan(
-        &self,
-        py: Python<'_>,
-        param: &str,
-        from_: &str,
-        to: &str,
-        log: bool,
-        points: usize,
-        transient: usize,
-        keep: usize,
-    ) -> PyResult<analyses::DiagramPlan> {
-        let a = analyses::DiagramArgs { param, range: (from_, to), log, points, transient, keep };
-        analyses::bifurcation_plan(py, self, &a)
+    fn bifurcation_plan(&self, py: Python<'_>, diagram: Diagram) -> PyResult<analyses::DiagramPlan> {
+        analyses::bifurcation_plan(py, self, &diagram.args())
     }
 
     /// Consecutive values of a bifurcation diagram walked from `start` (the attractor the
@@ -284,6 +265,38 @@ impl Walker {
         analyses::basin(py, self, &analyses::BasinArgs { x, y, grid, steps, at }, threads, cells, figures)
     }
 
+    /// The contour map over the parameters `x` and `y` (`NAME:LO:HI`) on `grid = (nx, ny)`
+    /// cells, computed here (`ambler contour`).
+    fn contour<'py>(
+        &self,
+        py: Python<'py>,
+        x: &str,
+        y: &str,
+        grid: (usize, usize),
+        figures: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        contour::contour(py, self, x, y, grid, figures)
+    }
+
+    /// The same map as a task computed round by round: its jobs run anywhere
+    /// (`contour_jobs`), their outcomes given back in order.
+    fn contour_task(&self, x: &str, y: &str, grid: (usize, usize)) -> PyResult<contour::ContourTask> {
+        contour::contour_task(self, x, y, grid)
+    }
+
+    /// Jobs of a contour map's round (JSON texts from `ContourTask.jobs`) computed on this
+    /// thread, their outcomes as JSON texts in order: one tile of a map split over machines.
+    fn contour_jobs(
+        &self,
+        py: Python<'_>,
+        x: &str,
+        y: &str,
+        grid: (usize, usize),
+        jobs: Vec<String>,
+    ) -> PyResult<Vec<String>> {
+        contour::contour_jobs(py, self, x, y, grid, jobs)
+    }
+
     /// Step-to-step control of a gait by the parameters `inputs`: LQR with weights `(q, r)`
     /// when `footholds` is `None`, else McGeer's footfall law onto the footholds.
     #[pyo3(signature = (inputs, footholds, exact, q, r, steps, gait, perturb))]
@@ -324,9 +337,29 @@ impl Walker {
     }
 }
 
+/// A bifurcation diagram's arguments as `ambler/__init__.py`'s `_diagram_args` gives them:
+/// `(param, from, to, log, points, transient, keep)`.
+#[derive(FromPyObject)]
+struct Diagram(String, String, String, bool, usize, usize, usize);
+
+impl Diagram {
+    fn args(&self) -> analyses::DiagramArgs<'_> {
+        let Diagram(param, from, to, log, points, transient, keep) = self;
+        analyses::DiagramArgs {
+            param,
+            range: (from, to),
+            log: *log,
+            points: *points,
+            transient: *transient,
+            keep: *keep,
+        }
+    }
+}
+
 #[pymodule]
 fn _ambler(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Walker>()?;
+    m.add_class::<contour::ContourTask>()?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
     m.add_function(wrap_pyfunction!(gait::gait_trial, m)?)?;
     m.add_function(wrap_pyfunction!(human::human_inverse, m)?)?;

@@ -1,4 +1,5 @@
-"""Shared fixtures: the `ambler` command-line binary the results are compared with."""
+"""Shared fixtures: the `ambler` command-line binary the results are compared with, and the
+Dask `LocalCluster`s the tiled analyses run on."""
 
 import os
 import pathlib
@@ -29,3 +30,29 @@ def ambler_cli():
         return p.stdout
 
     return run
+
+
+def _local_client(workers: int):
+    distributed = pytest.importorskip("dask.distributed")
+    cluster = distributed.LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+    )
+    return cluster, distributed.Client(cluster)
+
+
+@pytest.fixture(scope="session")
+def client():
+    """A client of a `LocalCluster` of 2 worker processes, one thread each."""
+    cluster, c = _local_client(2)
+    yield c
+    c.close()
+    cluster.close()
+
+
+@pytest.fixture(scope="session")
+def client_1():
+    """A client of a `LocalCluster` of 1 worker process."""
+    cluster, c = _local_client(1)
+    yield c
+    c.close()
+    cluster.close()

@@ -17,15 +17,6 @@ GRID = (12, 10)
 
 
 @pytest.fixture(scope="module")
-def client():
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    c = distributed.Client(cluster)
-    yield c
-    c.close()
-    cluster.close()
-
-
-@pytest.fixture(scope="module")
 def single():
     return ambler.Walker("simplest").basin(X, Y, GRID, steps=30, figures=False)
 

@@ -19,15 +19,6 @@ KW = dict(points=12, transient=40, keep=8)
 
 
 @pytest.fixture(scope="module")
-def client():
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    c = distributed.Client(cluster)
-    yield c
-    c.close()
-    cluster.close()
-
-
-@pytest.fixture(scope="module")
 def single():
     return ambler.Walker("simplest").bifurcation(*ARGS, **KW, figures=False)
 

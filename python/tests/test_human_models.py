@@ -130,3 +130,33 @@ def test_missing_trials_are_trial_file_errors(tmp_path):
     for call in (ambler.human_simulate, ambler.seven_link):
         with pytest.raises(ambler.TrialFileError, match="cannot read"):
             call(tmp_path / "missing.c3d")
+
+
+def rust_display(v: float) -> str:
+    """A float as Rust's `{}` prints it (no exponent, shortest digits): 1e-05 is 0.00001."""
+    return format(v, "f").rstrip("0").rstrip(".")
+
+
+def test_seven_link_studies_are_the_command_lines(ambler_cli):
+    # --kc-table and --euler-steps through the library's request, as the command line runs them
+    m = ambler.seven_link(C3D, kc_table=True, euler_steps=True)
+    printed = ambler_cli("human", "seven-link", str(C3D), "--kc-table", "--euler-steps").splitlines()
+    reference, steps = m.euler_steps
+    assert f"Euler's step against dop853 at tolerance 1e-10 ({reference} steps):" in printed
+    assert [s[0] for s in steps] == [2.5e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2.5e-5, 1e-5]
+    errors = [rms for _, rms, _ in steps if rms is not None]
+    assert len(errors) >= 4 and errors[-1] < errors[0]  # Euler's error falls with its step
+    for dt, rms, why in steps:
+        tail = f"{rms:.4f}" if rms is not None else f"fails: {why}"
+        assert f"  {rust_display(dt):<9}  {tail}" in printed
+    assert [(k, c) for k, c, *_ in m.kc_table] == [(k, c) for k in (5e4, 2e5, 1e6) for c in (500.0, 2000.0, 5000.0)]
+    for k, c, humps, largest, rms in m.kc_table:
+        head = f"  {rust_display(k):<9} {rust_display(c):<9}"
+        if humps is None:
+            line = f"{head}  (no two-humped stance)  {largest:>7.3f}  {rms:>10.3f}"
+        else:
+            line = f"{head}  {humps[0]:>9.3f}  {humps[1]:>7.3f}  {humps[2]:>10.3f}  {largest:>7.3f}  {rms:>10.3f}"
+        assert line in printed, line
+    # the default run asks for neither
+    plain = ambler.seven_link(C3D)
+    assert plain.euler_steps is None and plain.kc_table is None

@@ -6,12 +6,15 @@ use super::grid::parse_grid;
 use super::output::{num, write_atomic};
 use super::plot::write_figures;
 use super::{WalkerArgs, integrator_options};
-use ambler::gait::{ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour_with_progress};
-use ambler::plots::contour_map;
-use ambler::viz::CellMap;
+use ambler::gait::{
+    ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour_csv, contour_quantities,
+    contour_with_progress, parse_grid_axis,
+};
+pub(super) use ambler::gait::{axis_label, axis_name};
+use ambler::plots::contour_figures;
 use ambler::walkers::Walker;
 use ambler::with_walker;
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
 use serde_json::{Map, Value, json};
 use std::path::PathBuf;
@@ -49,23 +52,7 @@ pub(super) fn parse_axis<const N: usize, W: Walker<N>>(
     text: &str,
     cells: usize,
 ) -> Result<GridAxis> {
-    let parts: Vec<&str> = text.split(':').collect();
-    let [name, lo, hi] = parts[..] else {
-        bail!("--{flag} '{text}' is not NAME:LO:HI (e.g. pushoff:0.005:0.05)");
-    };
-    let Some(spec) = w.params().specs.iter().find(|s| s.name == name) else {
-        let valid: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
-        bail!(
-            "--{flag}: model '{}' has no parameter '{name}'; its parameters are: {}",
-            w.name(),
-            valid.join(", ")
-        );
-    };
-    let (lo, hi) = (spec.parse(lo)?, spec.parse(hi)?);
-    if cells > 1 && lo == hi {
-        bail!("--{flag}: LO and HI are both {lo}: the range of '{name}' must not be empty");
-    }
-    Ok(GridAxis { param: name.to_string(), lo, hi, cells })
+    Ok(parse_grid_axis(w, &format!("--{flag}"), text, cells)?)
 }
 
 pub fn run(a: &ContourArgs) -> Result<()> {
@@ -81,10 +68,10 @@ pub fn run(a: &ContourArgs) -> Result<()> {
         progress.finish();
         let map = map?;
         if let Some(path) = &a.out {
-            write_atomic(path, csv(w, &map).as_bytes())?;
+            write_atomic(path, contour_csv(w, &map).as_bytes())?;
         }
         let written = match &a.plot {
-            Some(target) => write_figures(target, &figures(w, &map))?,
+            Some(target) => write_figures(target, &contour_figures(w, &map))?,
             None => Vec::new(),
         };
         if a.json {
@@ -102,38 +89,6 @@ pub fn run(a: &ContourArgs) -> Result<()> {
     })
 }
 
-/// The three quantities of McGeer's Fig. 14: name, unit and value.
-type Quantity<const N: usize> = (&'static str, String, fn(&ContourGait<N>) -> f64);
-
-fn quantities<const N: usize, W: Walker<N>>(w: &W) -> [Quantity<N>; 3] {
-    let u = w.units();
-    [
-        ("speed", format!("{}/{}", u.length, u.time), |g| g.gait.speed),
-        ("period", u.time.to_string(), |g| g.gait.period),
-        ("start angle", w.state_units()[0].to_string(), |g| g.gait.fixed_point.state[0]),
-    ]
-}
-
-/// Longest axis label that still fits along the side of an 800 x 600 map.
-const LABEL_CHARS: usize = 64;
-
-/// The axis's parameter with its unit, `pushoff_work [M g l]`.
-pub(super) fn axis_name<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
-    let unit = w.params().specs.iter().find(|s| s.name == a.param).map_or("", |s| s.unit);
-    if unit.is_empty() || unit == "1" { a.param.clone() } else { format!("{} [{unit}]", a.param) }
-}
-
-/// The plot's axis label: the name with its unit and the description up to its first `(`
-/// or `,`, as in `pushoff_work [M g l]: work of the push-off per step`; the name and unit
-/// alone when that would not fit.
-pub(super) fn axis_label<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> String {
-    let name = axis_name(w, a);
-    let desc = w.params().specs.iter().find(|s| s.name == a.param).map_or("", |s| s.description);
-    let short = desc.split(['(', ',']).next().unwrap_or("").trim();
-    let full = format!("{name}: {short}");
-    if short.is_empty() || full.chars().count() > LABEL_CHARS { name } else { full }
-}
-
 /// The axis as JSON, with the parameter's unit and description.
 fn axis_json<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> Value {
     let spec = w.params().specs.iter().find(|s| s.name == a.param);
@@ -145,75 +100,6 @@ fn axis_json<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis) -> Value {
         "hi": a.hi,
         "cells": a.cells,
     })
-}
-
-fn figures<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) -> Vec<(String, CellMap)> {
-    let (xl, yl) = (axis_label(w, &map.x), axis_label(w, &map.y));
-    let start = w.state_names()[0];
-    let mut out = Vec::new();
-    for (f, family) in map.families.iter().enumerate() {
-        for (name, unit, value) in quantities(w) {
-            let label = if name == "start angle" {
-                format!("start-of-step {start} [{unit}]")
-            } else {
-                format!("{name} [{unit}]")
-            };
-            let stem = format!("{family}-{}", name.replace(' ', "-"));
-            out.push((stem, contour_map(w.name(), map, f, &label, &xl, &yl, value)));
-        }
-    }
-    out
-}
-
-/// The map as CSV: a row per cell and gait family, every column with its unit, numbers in
-/// their shortest exact form (an empty cell where there is no gait or no finite value),
-/// booleans as `true`/`false` (which pandas reads as booleans).
-fn csv<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) -> String {
-    let (names, units, u) = (w.state_names(), w.state_units(), w.units());
-    let cell = |v: f64| if v.is_finite() { ambler::io::shortest(v) } else { String::new() };
-    let mut s = format!(
-        "{},{},gait,found,period [{t}],step_length [{l}],speed [{l}/{t}]",
-        axis_name(w, &map.x),
-        axis_name(w, &map.y),
-        t = u.time,
-        l = u.length
-    );
-    for (n, unit) in names.iter().zip(units) {
-        s.push_str(&format!(",{n} [{unit}]"));
-    }
-    s.push_str(&format!(",stable,impulse_work [{e}],collision_loss [{e}],admissible\n", e = u.energy));
-    for c in &map.cells {
-        for (f, family) in map.families.iter().enumerate() {
-            s.push_str(&format!("{},{},{family}", cell(c.x), cell(c.y)));
-            match c.gaits.get(f).and_then(|g| g.as_ref()) {
-                Some(g) => {
-                    let gait = &g.gait;
-                    s.push_str(&format!(
-                        ",true,{},{},{}",
-                        cell(gait.period),
-                        cell(gait.step_length),
-                        cell(gait.speed)
-                    ));
-                    for v in gait.fixed_point.state {
-                        s.push_str(&format!(",{}", cell(v)));
-                    }
-                    let adm = g.admissible.map_or(String::new(), |b| b.to_string());
-                    s.push_str(&format!(
-                        ",{},{},{},{adm}\n",
-                        gait.stable,
-                        cell(g.impulse_work),
-                        cell(gait.collision_loss)
-                    ));
-                }
-                None => {
-                    s.push_str(",false,,,");
-                    s.push_str(&",".repeat(N));
-                    s.push_str(",,,,\n");
-                }
-            }
-        }
-    }
-    s
 }
 
 fn to_json<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) -> Value {
@@ -293,7 +179,7 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
             "{title}: found in {} of {total} cells, {stable} stable, impulse not physical in {bad}",
             gaits.len()
         );
-        for (name, unit, value) in quantities(w) {
+        for (name, unit, value) in contour_quantities(w) {
             let (lo, hi) = gaits
                 .iter()
                 .map(|g| value(g))
@@ -305,7 +191,7 @@ fn summary<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) {
         if map.x.cells > TABLE_CELLS || map.y.cells > TABLE_CELLS {
             continue;
         }
-        for (name, unit, value) in quantities(w) {
+        for (name, unit, value) in contour_quantities(w) {
             outln!(
                 "  {name} [{unit}] ({} across, {} down; * impulse not physical, - no gait):",
                 map.x.param,

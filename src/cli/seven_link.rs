@@ -3,13 +3,11 @@
 
 use super::output::{check_targets, write_atomic};
 use super::plot::write_figures;
-use ambler::human::seven_link::SevenLink;
 use ambler::human::seven_link_motion::GaitMotion;
-use ambler::human::seven_link_request::{SAMPLE_DT, SevenLinkRequest, SevenLinkRun, seven_link_trial};
-use ambler::human::seven_link_sim::{
-    Run, Sample, com_arcs, humps, plate_rms_bw, rms_difference, run_prescribed,
-};
-use ambler::num::{Method, Options};
+use ambler::human::seven_link_request::{SevenLinkRequest, SevenLinkRun, seven_link_trial};
+use ambler::human::seven_link_sim::{Run, Sample, com_arcs, humps, plate_rms_bw};
+use ambler::human::seven_link_studies::{EulerSteps, KcRow};
+use ambler::num::Options;
 use ambler::plots::seven_link_animation;
 use ambler::viz::plot::Figure;
 use anyhow::Result;
@@ -102,6 +100,8 @@ impl SevenLinkArgs {
             tracked: self.tracked,
             kp: self.kp,
             kd: self.kd,
+            euler_steps: self.euler_steps,
+            kc_table: self.kc_table,
         }
     }
 }
@@ -160,11 +160,11 @@ pub fn run(a: &SevenLinkArgs) -> Result<()> {
             100.0 * SevenLinkRun::feedback_share(tracked)
         );
     }
-    if a.euler_steps {
-        euler_steps(t, sl, motion, w)?;
+    if let Some(e) = &run.euler_steps {
+        euler_steps(t, e);
     }
-    if a.kc_table {
-        kc_table(t, sl, motion, run.options)?;
+    if let Some(rows) = &run.kc_table {
+        kc_table(t, rows);
     }
     if let Some(out) = &a.out {
         write_atomic(out, run.csv().as_bytes())?;
@@ -247,52 +247,36 @@ fn summarise(t: &mut Vec<String>, r: &Run, motion: &GaitMotion, w: f64) {
     say!(t, "  total vertical force against the plates: RMS {:.3} BW", plate_rms_bw(&r.samples, motion, w));
 }
 
-/// Euler's step for 1 % and 5 % of body weight (RMS of the total vertical force) against
-/// dop853 at tolerance 1e-10.
-fn euler_steps(t: &mut Vec<String>, sl: &SevenLink, motion: &GaitMotion, w: f64) -> Result<()> {
-    let reference =
-        run_prescribed(sl, motion, Options { rtol: 1e-10, atol: 1e-10, ..Options::default() }, SAMPLE_DT, 1)?;
-    let fy = |r: &Run| r.samples.iter().map(|s| s.vertical() / w).collect::<Vec<f64>>();
-    let f_ref = fy(&reference);
-    say!(t, "Euler's step against dop853 at tolerance 1e-10 ({} steps):", reference.stats.accepted);
+/// Euler's step against dop853 at tolerance 1e-10: RMS of the total vertical force.
+fn euler_steps(t: &mut Vec<String>, e: &EulerSteps) {
+    say!(t, "Euler's step against dop853 at tolerance 1e-10 ({} steps):", e.reference_steps);
     say!(t, "  step [s]   RMS vertical force error [BW]");
-    for dt in [2.5e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2.5e-5, 1e-5] {
-        let o = Options { method: Method::Euler, dt, max_steps: 1_000_000, ..Options::default() };
-        match run_prescribed(sl, motion, o, SAMPLE_DT, 1) {
-            Ok(r) => say!(t, "  {dt:<9}  {:.4}", rms_difference(&fy(&r), &f_ref)),
+    for s in &e.steps {
+        let dt = s.dt;
+        match &s.rms_bw {
+            Ok(rms) => say!(t, "  {dt:<9}  {rms:.4}"),
             Err(e) => say!(t, "  {dt:<9}  fails: {e}"),
         }
     }
-    Ok(())
 }
 
 /// Peaks of the right foot's vertical force and the plate RMS for a few k and c.
-fn kc_table(t: &mut Vec<String>, base: &SevenLink, motion: &GaitMotion, opts: Options) -> Result<()> {
+fn kc_table(t: &mut Vec<String>, rows: &[KcRow]) {
     say!(t, "contact stiffness and damping (per sphere) against the vertical force [BW]:");
     say!(t, "  k [N/m]   c [N s/m]  first max  minimum  second max  largest  plates RMS");
-    for k in [5e4, 2e5, 1e6] {
-        for c in [500.0, 2000.0, 5000.0] {
-            let mut sl = base.clone();
-            sl.body.contact.stiffness = k;
-            sl.body.contact.damping = c;
-            sl.ground = sl.body.ground();
-            let w = sl.weight();
-            let r = run_prescribed(&sl, motion, opts, SAMPLE_DT, 1)?;
-            let top = r.samples.iter().map(|s| s.vertical() / w).fold(0.0, f64::max);
-            let rms = plate_rms_bw(&r.samples, motion, w);
-            match humps(&r.samples, 1, w) {
-                Some(h) => say!(
-                    t,
-                    "  {k:<9} {c:<9}  {:>9.3}  {:>7.3}  {:>10.3}  {top:>7.3}  {rms:>10.3}",
-                    h.first_max.1,
-                    h.minimum.1,
-                    h.second_max.1
-                ),
-                None => say!(t, "  {k:<9} {c:<9}  (no two-humped stance)  {top:>7.3}  {rms:>10.3}"),
-            }
+    for r in rows {
+        let (k, c, top, rms) = (r.k, r.c, r.largest_bw, r.plates_rms_bw);
+        match &r.humps {
+            Some(h) => say!(
+                t,
+                "  {k:<9} {c:<9}  {:>9.3}  {:>7.3}  {:>10.3}  {top:>7.3}  {rms:>10.3}",
+                h.first_max.1,
+                h.minimum.1,
+                h.second_max.1
+            ),
+            None => say!(t, "  {k:<9} {c:<9}  (no two-humped stance)  {top:>7.3}  {rms:>10.3}"),
         }
     }
-    Ok(())
 }
 
 fn figures(r: &Run, motion: &GaitMotion, w: f64) -> Vec<(String, Figure)> {

@@ -6,9 +6,8 @@
 //! family is one continuous branch. Families are listed by the number of cells they cover;
 //! a gait on a branch that reaches no searched cell is not on the map.
 
-use super::gaits::{Gait, find_gaits, gait_from_fixed_point};
-use super::newton::{NewtonOptions, fixed_point};
-use super::stride::StrideMap;
+use super::contour_run::{ContourJob, ContourRun, contour_job};
+use super::gaits::Gait;
 use crate::error::{AmblerError, Result};
 use crate::num::Options;
 use crate::walkers::Walker;
@@ -96,7 +95,49 @@ fn check_axis<const N: usize, W: Walker<N>>(w: &W, a: &GridAxis, which: &str) ->
     Ok(())
 }
 
-fn same<const N: usize>(a: &[f64; N], b: &[f64; N]) -> bool {
+/// Both axes checked, and that they are different parameters.
+pub(super) fn check_axes<const N: usize, W: Walker<N>>(w: &W, x: &GridAxis, y: &GridAxis) -> Result<()> {
+    check_axis(w, x, "x")?;
+    check_axis(w, y, "y")?;
+    if x.param == y.param {
+        return Err(AmblerError::BadGrid {
+            axis: format!("x and y ({})", x.param),
+            message: "the two axes must be different parameters".into(),
+        });
+    }
+    Ok(())
+}
+
+/// The axis `NAME:LO:HI` of `cells` cells over a parameter of `w` (angles accept `deg`:
+/// `pushoff_angle:-10deg:30deg`), each end checked against the parameter's range; `flag`
+/// names the axis in the errors (`--x`).
+pub fn parse_grid_axis<const N: usize, W: Walker<N>>(
+    w: &W,
+    flag: &str,
+    text: &str,
+    cells: usize,
+) -> Result<GridAxis> {
+    let bad = |message: String| AmblerError::BadAxis { message };
+    let parts: Vec<&str> = text.split(':').collect();
+    let [name, lo, hi] = parts[..] else {
+        return Err(bad(format!("{flag} '{text}' is not NAME:LO:HI (e.g. pushoff:0.005:0.05)")));
+    };
+    let Some(spec) = w.params().specs.iter().find(|s| s.name == name) else {
+        let valid: Vec<&str> = w.params().specs.iter().map(|s| s.name).collect();
+        return Err(bad(format!(
+            "{flag}: model '{}' has no parameter '{name}'; its parameters are: {}",
+            w.name(),
+            valid.join(", ")
+        )));
+    };
+    let (lo, hi) = (spec.parse(lo)?, spec.parse(hi)?);
+    if cells > 1 && lo == hi {
+        return Err(bad(format!("{flag}: LO and HI are both {lo}: the range of '{name}' must not be empty")));
+    }
+    Ok(GridAxis { param: name.to_string(), lo, hi, cells })
+}
+
+pub(super) fn same<const N: usize>(a: &[f64; N], b: &[f64; N]) -> bool {
     (0..N).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max) <= SAME_GAIT
 }
 
@@ -110,7 +151,8 @@ pub fn contour<W: Walker<N>, const N: usize>(
     contour_with_progress(w, x, y, options, &crate::progress::Quiet)
 }
 
-/// [`contour`], telling `progress` how many cells have been searched or reached.
+/// [`contour`], telling `progress` how many cells have been searched or reached: the
+/// rounds of a [`ContourRun`] computed here, one search at a time.
 pub fn contour_with_progress<W: Walker<N>, const N: usize>(
     w: &W,
     x: &GridAxis,
@@ -118,134 +160,23 @@ pub fn contour_with_progress<W: Walker<N>, const N: usize>(
     options: Options,
     progress: &dyn crate::progress::Progress,
 ) -> Result<ContourMap<N>> {
-    check_axis(w, x, "x")?;
-    check_axis(w, y, "y")?;
-    if x.param == y.param {
-        return Err(AmblerError::BadGrid {
-            axis: format!("x and y ({})", x.param),
-            message: "the two axes must be different parameters".into(),
-        });
-    }
-    let (nx, ny) = (x.cells, y.cells);
-    let mut map = ContourMap {
-        x: x.clone(),
-        y: y.clone(),
-        families: Vec::new(),
-        cells: (0..nx * ny)
-            .map(|k| {
-                let (i, j) = (k % nx, k / nx);
-                ContourCell { i, j, x: x.value(i), y: y.value(j), gaits: Vec::new() }
-            })
-            .collect(),
-    };
-    // seed cells from the centre outwards: the walker's own search runs only where no gait
-    // has reached yet, and every gait it finds is followed over the grid from there
-    let centre = |k: usize| {
-        let (i, j) = ((k % nx) as f64, (k / nx) as f64);
-        let (ci, cj) = ((nx - 1) as f64 / 2.0, (ny - 1) as f64 / 2.0);
-        ((i - ci) / nx as f64).powi(2) + ((j - cj) / ny as f64).powi(2)
-    };
-    let mut order: Vec<usize> = (0..nx * ny).collect();
-    order.sort_by(|&a, &b| centre(a).total_cmp(&centre(b)));
-    let total = (nx * ny) as f64;
-    for (searched, k) in order.into_iter().enumerate() {
-        if map.cells[k].gaits.iter().any(Option::is_some) {
-            continue;
+    let mut run = ContourRun::new(w, x, y)?;
+    loop {
+        let jobs = run.jobs(w, 1)?;
+        if jobs.is_empty() {
+            return Ok(run.finish());
         }
-        // the cells reached by a gait so far, or the cells in search order up to this one
-        let reached = map.cells.iter().filter(|c| c.gaits.iter().any(Option::is_some)).count();
-        progress.report(reached.max(searched) as f64, total);
-        let here = cell_walker(w, &map, k)?;
-        for g in find_gaits(&here, options).gaits {
-            let name = if map.families.contains(&g.name) {
-                format!(
-                    "{} (from {} = {}, {} = {})",
-                    g.name, x.param, map.cells[k].x, y.param, map.cells[k].y
-                )
-            } else {
-                g.name.clone()
-            };
-            map.families.push(name);
-            let f = map.families.len() - 1;
-            let mut gait = g;
-            gait.name = map.families[f].clone();
-            set(&mut map, k, f, measure(&here, gait));
-            flood(w, &mut map, k, f, options)?;
+        if matches!(jobs[0], ContourJob::Search { .. }) {
+            let (done, total) = run.progress();
+            progress.report(done as f64, total as f64);
         }
-    }
-    for c in &mut map.cells {
-        c.gaits.resize(map.families.len(), None);
-    }
-    sort_families(&mut map);
-    Ok(map)
-}
-
-fn cell_walker<W: Walker<N>, const N: usize>(w: &W, map: &ContourMap<N>, k: usize) -> Result<W> {
-    w.with_param(&map.x.param, map.cells[k].x)?.with_param(&map.y.param, map.cells[k].y)
-}
-
-fn get<const N: usize>(map: &ContourMap<N>, k: usize, f: usize) -> Option<&ContourGait<N>> {
-    map.cells[k].gaits.get(f).and_then(Option::as_ref)
-}
-
-fn set<const N: usize>(map: &mut ContourMap<N>, k: usize, f: usize, g: ContourGait<N>) {
-    let gaits = &mut map.cells[k].gaits;
-    if gaits.len() <= f {
-        gaits.resize(f + 1, None);
-    }
-    gaits[f] = Some(g);
-}
-
-/// Follow family `f` from cell `start` to every cell it reaches: Newton's method from the
-/// family's fixed points in the neighbouring cells, retried whenever a neighbour is solved.
-fn flood<W: Walker<N>, const N: usize>(
-    w: &W,
-    map: &mut ContourMap<N>,
-    start: usize,
-    f: usize,
-    options: Options,
-) -> Result<()> {
-    let (nx, ny) = (map.x.cells, map.y.cells);
-    let newton = NewtonOptions::default();
-    let mut queue: std::collections::VecDeque<usize> = neighbours(nx, ny, start).into();
-    while let Some(k) = queue.pop_front() {
-        if get(map, k, f).is_some() {
-            continue;
-        }
-        let here = cell_walker(w, map, k)?;
-        let mut stride = StrideMap::new(&here, options);
-        let guesses: Vec<[f64; N]> = neighbours(nx, ny, k)
-            .into_iter()
-            .filter_map(|n| get(map, n, f).map(|g| g.gait.fixed_point.state))
-            .collect();
-        for guess in guesses {
-            let Ok(fp) = fixed_point(&mut stride, &guess, &newton) else { continue };
-            let walking = fp.stride.period > 0.0 && here.step_length(&fp.stride.pre) > 1e-9;
-            let taken =
-                map.cells[k].gaits.iter().flatten().any(|g| same(&g.gait.fixed_point.state, &fp.state));
-            if walking && !taken {
-                let Ok(gait) = gait_from_fixed_point(&here, map.families[f].clone(), fp) else { continue };
-                set(map, k, f, measure(&here, gait));
-                queue.extend(neighbours(nx, ny, k));
-                break;
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Families in order of the cells they cover, most first (ties: first found first).
-fn sort_families<const N: usize>(map: &mut ContourMap<N>) {
-    let mut order: Vec<usize> = (0..map.families.len()).collect();
-    order.sort_by_key(|&f| std::cmp::Reverse(map.found(f)));
-    map.families = order.iter().map(|&f| map.families[f].clone()).collect();
-    for c in &mut map.cells {
-        c.gaits = order.iter().map(|&f| c.gaits[f].take()).collect();
+        let outcomes = jobs.iter().map(|j| contour_job(w, x, y, options, j)).collect::<Result<Vec<_>>>()?;
+        run.apply(w, outcomes)?;
     }
 }
 
 /// The neighbours of cell `k` (all eight; unsolved ones are skipped by the caller).
-fn neighbours(nx: usize, ny: usize, k: usize) -> Vec<usize> {
+pub(super) fn neighbours(nx: usize, ny: usize, k: usize) -> Vec<usize> {
     let (i, j) = ((k % nx) as i64, (k / nx) as i64);
     let mut out = Vec::new();
     for (di, dj) in [(-1, 0), (0, -1), (1, 0), (0, 1), (-1, -1), (1, -1), (-1, 1), (1, 1)] {
@@ -255,9 +186,4 @@ fn neighbours(nx: usize, ny: usize, k: usize) -> Vec<usize> {
         }
     }
     out
-}
-
-fn measure<W: Walker<N>, const N: usize>(w: &W, gait: Gait<N>) -> ContourGait<N> {
-    let pre = gait.fixed_point.stride.pre;
-    ContourGait { impulse_work: w.impulse_work(&pre), admissible: w.impact_admissible(&pre), gait }
 }

@@ -6,6 +6,8 @@ mod bifurcation;
 mod bifurcation_diagram;
 mod continuation;
 mod contour;
+mod contour_run;
+mod contour_table;
 mod corrector;
 mod eigen;
 mod first_passage;
@@ -42,7 +44,10 @@ pub use continuation::{
 };
 pub use contour::{
     ContourCell, ContourGait, ContourMap, GridAxis, MAX_GRID_CELLS, contour, contour_with_progress,
+    parse_grid_axis,
 };
+pub use contour_run::{ContourJob, ContourOutcome, ContourRun, contour_job};
+pub use contour_table::{ContourQuantity, axis_label, axis_name, contour_csv, contour_quantities};
 pub use eigen::{MARGINAL, Mode, is_stable, modes, spectral_radius};
 pub use first_passage::{Passage, PassageSpec, PassageStats, first_passage, histogram, walk};
 pub use fixed_stride::{

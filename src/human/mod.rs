@@ -12,6 +12,7 @@ pub mod seven_link_fit;
 pub mod seven_link_motion;
 pub mod seven_link_request;
 pub mod seven_link_sim;
+pub mod seven_link_studies;
 pub mod shared_body;
 pub mod simulate;
 pub mod simulate_request;

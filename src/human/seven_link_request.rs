@@ -9,6 +9,7 @@ use crate::human::seven_link::{SUBJECT_HEIGHT, SevenLink, SevenLinkBody};
 use crate::human::seven_link_fit::{FootFit, fit_feet};
 use crate::human::seven_link_motion::GaitMotion;
 use crate::human::seven_link_sim::{Gains, Run, Sample, run_prescribed, run_tracked};
+use crate::human::seven_link_studies::{EulerSteps, KcRow, euler_steps, kc_table};
 use crate::num::{Method, Options};
 use std::path::{Path, PathBuf};
 
@@ -44,6 +45,10 @@ pub struct SevenLinkRequest {
     /// Gains of the tracking law [N m/rad], [N m s/rad], 0 to 1e6.
     pub kp: f64,
     pub kd: f64,
+    /// Also find the Euler step for a ground-force accuracy (`--euler-steps`).
+    pub euler_steps: bool,
+    /// Also tabulate how the contact's k and c change the vertical force (`--kc-table`).
+    pub kc_table: bool,
 }
 
 impl SevenLinkRequest {
@@ -63,6 +68,8 @@ impl SevenLinkRequest {
             tracked: false,
             kp: 2000.0,
             kd: 60.0,
+            euler_steps: false,
+            kc_table: false,
         }
     }
 
@@ -146,6 +153,10 @@ pub struct SevenLinkRun {
     pub prescribed: Run,
     /// Torque-driven joints with PD tracking, and its gains.
     pub tracked: Option<(Run, Gains)>,
+    /// Euler's steps against dop853, asked for.
+    pub euler_steps: Option<EulerSteps>,
+    /// The k-c table, asked for (with the run's integrator).
+    pub kc_table: Option<Vec<KcRow>>,
 }
 
 /// A column of [`SevenLinkRun::columns`]: its name and one value a sample.
@@ -274,5 +285,7 @@ pub fn seven_link_trial(r: &SevenLinkRequest) -> Result<SevenLinkRun> {
     } else {
         None
     };
-    Ok(SevenLinkRun { model, motion, fit, options, prescribed, tracked })
+    let euler_steps = if r.euler_steps { Some(euler_steps(&model, &motion)?) } else { None };
+    let kc_table = if r.kc_table { Some(kc_table(&model, &motion, options)?) } else { None };
+    Ok(SevenLinkRun { model, motion, fit, options, prescribed, tracked, euler_steps, kc_table })
 }

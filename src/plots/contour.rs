@@ -2,8 +2,9 @@
 //! bands between its smallest and largest value, with a cross on every cell whose impulse is
 //! not physical (McGeer 1991 Fig. 14 draws those contours broken).
 
-use crate::gait::{ContourGait, ContourMap};
+use crate::gait::{ContourGait, ContourMap, axis_label, contour_quantities};
 use crate::viz::CellMap;
+use crate::walkers::Walker;
 
 /// Number of colour bands.
 pub const CONTOUR_BANDS: usize = 8;
@@ -56,6 +57,26 @@ pub fn contour_map<const N: usize>(
                 }
             }
             None => out.set(i, j, bands),
+        }
+    }
+    out
+}
+
+/// Every map `ambler contour --plot` draws: speed, period and start angle of each family,
+/// named `FAMILY-QUANTITY`.
+pub fn contour_figures<const N: usize, W: Walker<N>>(w: &W, map: &ContourMap<N>) -> Vec<(String, CellMap)> {
+    let (xl, yl) = (axis_label(w, &map.x), axis_label(w, &map.y));
+    let start = w.state_names()[0];
+    let mut out = Vec::new();
+    for (f, family) in map.families.iter().enumerate() {
+        for (name, unit, value) in contour_quantities(w) {
+            let label = if name == "start angle" {
+                format!("start-of-step {start} [{unit}]")
+            } else {
+                format!("{name} [{unit}]")
+            };
+            let stem = format!("{family}-{}", name.replace(' ', "-"));
+            out.push((stem, contour_map(w.name(), map, f, &label, &xl, &yl, value)));
         }
     }
     out

@@ -19,7 +19,7 @@ mod trajectory;
 
 pub use analysis::{basin_map, continuation_figure, diagram_figure, multiplier_figure};
 pub use animation::walker_animation;
-pub use contour::{CONTOUR_BANDS, contour_map};
+pub use contour::{CONTOUR_BANDS, contour_figures, contour_map};
 pub use design::{pareto_figure, search_figure};
 pub use eigen::eigenvalue_figure;
 pub use gait_report::{SideBand, cycle_panel, side_colour};
