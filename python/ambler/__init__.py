@@ -368,7 +368,7 @@ class Contour(_Figures):
 
     def __repr__(self) -> str:
         return (
-            f"Contour({self.x_param} x {self.y_param}, {len(self.y)}x{len(self.x)} cells, "
+            f"Contour({self.x_param} x {self.y_param}, {len(self.x)}x{len(self.y)} cells, "
             f"families {list(self.families)})"
         )
 

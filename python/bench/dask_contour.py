@@ -36,6 +36,16 @@ def tasks_of(client, w, grid, tiles):
         return t, m, len([f for f in os.listdir(d) if f.startswith("tile-")])
 
 
+def in_process(w, grid):
+    """The rounds run here, without Dask: the cost of the rounds and their JSON alone."""
+    args = ambler._contour_args(X, Y, grid)
+    task, rounds = w._w.contour_task(*args), 0
+    while jobs := task.jobs(TILES):
+        task.apply(w._w.contour_jobs(*args, jobs))
+        rounds += 1
+    return ambler.Contour(task.result(False)), rounds
+
+
 def main():
     grid = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) >= 3 else (21, 22)
     w = ambler.Walker("simplest", slope=0)
@@ -44,6 +54,9 @@ def main():
     t1, single = timed(lambda: w.contour(X, Y, grid, figures=False))
     print(f"contour {grid[0]}x{grid[1]}, families {list(single.families)}: one call {t1:.2f} s, "
           f"{1e3 * t1 / cells:.2f} ms per cell")
+    t_rounds, (m, rounds) = timed(lambda: in_process(w, grid))
+    assert m == single
+    print(f"the same in {rounds} rounds of jobs as JSON, in this process: {t_rounds:.2f} s")
     for workers in (1, 2):
         with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as c, Client(c) as client:
             ambler.dask.contour(client, w, X, Y, (2, 2), tiles=2, figures=False)  # warm up

@@ -7,6 +7,7 @@ import io
 import json
 import os
 import random
+import re
 
 import numpy as np
 import pytest
@@ -140,7 +141,7 @@ def test_bad_arguments_raise_the_library_message(client, ambler_cli, x, y, grid,
     )
     assert p.returncode != 0
     for run in (lambda: w.contour(x, y, grid), lambda: ambler.dask.contour(client, w, x, y, grid)):
-        with pytest.raises(ambler.ParameterError, match=want) as e:
+        with pytest.raises(ambler.ParameterError, match=re.escape(want)) as e:
             run()
         # the library's message: the command line's, the axis named without the flag's dashes
         assert str(e.value) in p.stderr.replace("--x", "x").replace("--y", "y")
