@@ -21,7 +21,12 @@ use std::sync::Mutex;
 
 /// The axes of a contour map from `NAME:LO:HI` texts and `(nx, ny)` cells, checked as
 /// `ambler contour` checks them.
-fn axes<const N: usize, M: W<N>>(w: &M, x: &str, y: &str, (nx, ny): (usize, usize)) -> PyResult<(GridAxis, GridAxis)> {
+fn axes<const N: usize, M: W<N>>(
+    w: &M,
+    x: &str,
+    y: &str,
+    (nx, ny): (usize, usize),
+) -> PyResult<(GridAxis, GridAxis)> {
     if !(1..=MAX_GRID_CELLS).contains(&nx) || !(1..=MAX_GRID_CELLS).contains(&ny) {
         return Err(parameter(format!("grid {nx}x{ny}: each side must be in [1, {MAX_GRID_CELLS}]")));
     }

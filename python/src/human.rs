@@ -268,8 +268,11 @@ pub fn seven_link<'py>(
     d.set_item("tracked", tracked)?;
     // `--euler-steps`: (step [s], RMS vertical force error [BW] or None, why it failed or None)
     let euler = run.euler_steps.as_ref().map(|e| {
-        let steps: Vec<(f64, Option<f64>, Option<String>)> =
-            e.steps.iter().map(|s| (s.dt, s.rms_bw.as_ref().ok().copied(), s.rms_bw.as_ref().err().cloned())).collect();
+        let steps: Vec<(f64, Option<f64>, Option<String>)> = e
+            .steps
+            .iter()
+            .map(|s| (s.dt, s.rms_bw.as_ref().ok().copied(), s.rms_bw.as_ref().err().cloned()))
+            .collect();
         (e.reference_steps, steps)
     });
     d.set_item("euler_steps", euler)?;
