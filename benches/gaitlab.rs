@@ -8,7 +8,7 @@ use ambler::biomech::io::C3d;
 use ambler::biomech::io::gatk::read_gatk;
 use ambler::biomech::leg2d::{FilterSettings, leg2d_2013_filter, leg2d_inverse};
 use ambler::biomech::signal::PassStart;
-use ambler::biomech::trial::{JointCentres, Side, TrialSettings, c3d_inverse};
+use ambler::biomech::trial::{JointCentres, Moments, Side, TrialSettings, c3d_inverse};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
@@ -23,6 +23,7 @@ fn gaitlab(c: &mut Criterion) {
         fz_threshold: 20.0,
         sides: vec![Side::Left, Side::Right],
         joint_centres: JointCentres::Markers,
+        moments: Moments::Sagittal,
     };
     c.bench_function("C3D trial: read, filter, inverse dynamics of both legs", |b| {
         b.iter(|| {

@@ -7,7 +7,7 @@ use ambler::biomech::anthropometry::Anthropometry;
 use ambler::biomech::io::C3d;
 use ambler::biomech::leg2d::FilterSettings;
 use ambler::biomech::signal::PassStart;
-use ambler::biomech::trial::{JointCentres, Side, TrialSettings, c3d_inverse};
+use ambler::biomech::trial::{JointCentres, Moments, Side, TrialSettings, c3d_inverse};
 use std::path::Path;
 
 fn main() {
@@ -21,6 +21,7 @@ fn main() {
         fz_threshold: 20.0,
         sides: vec![Side::Left, Side::Right],
         joint_centres: JointCentres::Markers,
+        moments: Moments::Sagittal,
     };
     let mut frames = 0;
     for _ in 0..n {

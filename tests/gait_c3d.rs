@@ -9,8 +9,8 @@ use ambler::biomech::events::{EventKind, times};
 use ambler::biomech::io::table::read_csv;
 use ambler::biomech::io::{C3d, force_plates, plate_load};
 use ambler::biomech::leg2d::FilterSettings;
-use ambler::biomech::signal::PassStart;
-use ambler::biomech::trial::{JointCentres, Side, TrialResult, TrialSettings, c3d_inverse};
+use ambler::biomech::signal::{PassStart, lowpass_values};
+use ambler::biomech::trial::{JointCentres, Moments, Side, TrialResult, TrialSettings, c3d_inverse};
 use gait_support::{data, shared};
 use std::sync::OnceLock;
 
@@ -20,16 +20,22 @@ fn trial_file() -> C3d {
 
 fn trial() -> &'static (C3d, TrialResult) {
     static T: OnceLock<(C3d, TrialResult)> = OnceLock::new();
-    T.get_or_init(|| run_trial(JointCentres::Markers))
+    T.get_or_init(|| run_trial(JointCentres::Markers, Moments::Sagittal))
 }
 
 /// The trial with the joint centres of its own Plug-in Gait model outputs.
 fn trial_with_model_centres() -> &'static (C3d, TrialResult) {
     static T: OnceLock<(C3d, TrialResult)> = OnceLock::new();
-    T.get_or_init(|| run_trial(JointCentres::Model))
+    T.get_or_init(|| run_trial(JointCentres::Model, Moments::Sagittal))
 }
 
-fn run_trial(joint_centres: JointCentres) -> (C3d, TrialResult) {
+/// The trial with 3-D moments on its Plug-in Gait segments, resolved on the distal segments.
+fn trial_with_3d_moments() -> &'static (C3d, TrialResult) {
+    static T: OnceLock<(C3d, TrialResult)> = OnceLock::new();
+    T.get_or_init(|| run_trial(JointCentres::Model, Moments::Distal3d))
+}
+
+fn run_trial(joint_centres: JointCentres, moments: Moments) -> (C3d, TrialResult) {
     let c = trial_file();
     let s = TrialSettings {
         filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
@@ -38,6 +44,7 @@ fn run_trial(joint_centres: JointCentres) -> (C3d, TrialResult) {
         fz_threshold: 20.0,
         sides: vec![Side::Left, Side::Right],
         joint_centres,
+        moments,
     };
     let r = c3d_inverse(&c, &s).unwrap();
     (c, r)
@@ -350,4 +357,181 @@ fn an_unknown_marker_and_a_nan_only_marker_are_errors() {
     let mut bytes = std::fs::read(data("gaitalytics_treadmill_c3d/treadmill_events.c3d")).unwrap();
     bytes[0] = 250;
     assert!(C3d::parse(&bytes, "x.c3d").unwrap_err().to_string().contains("x.c3d"));
+}
+
+/// Nexus PiG's moment `{L,R}{name}Moment` (X = flexion/extension, N mm/kg; hip and knee
+/// extensor, ankle plantarflexor positive) in N m/kg, raw or low-passed with the same zero-lag
+/// filter and 6 Hz cut-off as our markers and forces.
+fn nexus_moment(c: &C3d, time: &[f64], s: Side, name: &str, smoothed: bool) -> Vec<f64> {
+    let raw: Vec<f64> =
+        c.point(&format!("{}{name}Moment", s.prefix())).unwrap().iter().map(|p| p[0] / 1000.0).collect();
+    if smoothed { lowpass_values(time, &raw, 6.0, PassStart::Reset) } else { raw }
+}
+
+/// Joint index, Nexus's name, and the sign that turns ours (hip and knee flexor, ankle
+/// plantarflexor positive) into Nexus's.
+const MOMENT_JOINTS: [(usize, &str, f64); 3] = [(2, "Ankle", 1.0), (1, "Knee", -1.0), (0, "Hip", -1.0)];
+
+fn rms(a: &[f64], b: &[f64]) -> f64 {
+    (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
+}
+
+#[test]
+fn nexus_moments_carry_noise_above_the_cut_off() {
+    // The trial's Nexus moments jump from frame to frame (the hip's by +/- 0.2 N m/kg in mid
+    // stance): their part above 6 Hz has an RMS of 0.11-0.23 N m/kg (measured: ankle 0.142 /
+    // 0.115, knee 0.127 / 0.113, hip 0.227 / 0.209, left / right), the size of the knee and hip
+    // single-support peaks themselves, while ours (markers and plates filtered at 6 Hz) has
+    // almost none. A peak of their mean cycle is thus raised by noise (the hip's 12-48 % peak
+    // from 0.23 to 0.49 N m/kg), so moments are compared with Nexus low-passed at 6 Hz.
+    let (c, r) = trial_with_3d_moments();
+    for s in [Side::Left, Side::Right] {
+        let ours = side_of(trial_with_3d_moments(), s);
+        for (j, name, _) in MOMENT_JOINTS {
+            let raw = nexus_moment(c, &r.time, s, name, false);
+            let smooth = nexus_moment(c, &r.time, s, name, true);
+            let theirs = rms(&raw, &smooth);
+            let m = &ours.result.moment[j];
+            let own = rms(m, &lowpass_values(&r.time, m, 6.0, PassStart::Reset));
+            eprintln!("{s:?} {name}: Nexus above 6 Hz {theirs:.3}, ours {own:.4} N m/kg");
+            assert!(theirs > 0.1, "{s:?} {name}: {theirs}");
+            assert!(own < 0.02, "{s:?} {name}: {own}");
+        }
+    }
+}
+
+/// Frames at which Nexus's loads are each foot's: Nexus gives each plate whole to the foot of
+/// its belt (plate 1, x > 0, the left; plate 2 the right; its L/RGroundReactionForce equal
+/// those plates), which is right only while each loaded plate carries its own foot alone. We
+/// give each plate's load to the foot nearest its centre of pressure, so at these frames our
+/// load of each foot equals its own plate's. In 7 of the 10 right strides the right heel lands
+/// on the left belt and stays there for up to 0.45 s (up to 490 N): Nexus then puts that load
+/// on the left foot, in the air, and leaves it out of the right's.
+fn nexus_loads_valid(t: &(C3d, TrialResult)) -> Vec<bool> {
+    let plates = force_plates(&t.0).unwrap();
+    let loads: Vec<_> = plates.iter().map(|p| plate_load(&t.0, p, 20.0)).collect();
+    let per_frame = t.0.analog_per_frame();
+    let bw = t.1.mass_kg * 9.81;
+    (0..t.1.time.len())
+        .map(|i| {
+            [Side::Left, Side::Right].iter().enumerate().all(|(k, &s)| {
+                let fz = loads[k].force[i * per_frame][2];
+                let own = if fz > 20.0 { fz } else { 0.0 };
+                (side_of(t, s).vertical_grf_bw[i] * bw - own).abs() < 1.0
+            })
+        })
+        .collect()
+}
+
+/// Single support, % of the gait cycle.
+const SINGLE_SUPPORT: (usize, usize) = (12, 48);
+
+/// Mean-cycle moments of `t` against Nexus's (low-passed at 6 Hz), per side and joint: the
+/// single-support peak's relative difference and the RMS difference over single support, on
+/// the strides whose single support has Nexus's loads right (`nexus_loads_valid`); and the
+/// RMS difference over the whole cycle of every stride. Returns (side, joint, strides used,
+/// peak, RMS, whole-cycle RMS).
+fn moment_agreement(t: &'static (C3d, TrialResult)) -> Vec<(Side, &'static str, usize, f64, f64, f64)> {
+    let valid = nexus_loads_valid(t);
+    let (lo, hi) = SINGLE_SUPPORT;
+    let mut out = Vec::new();
+    for s in [Side::Left, Side::Right] {
+        let r = side_of(t, s);
+        let time = &r.result.time;
+        let all = strides(time, &times(&r.events, EventKind::FootStrike));
+        let frame = |x: f64| ((x - time[0]) * 100.0).round() as usize;
+        let good: Vec<(f64, f64)> = all
+            .iter()
+            .filter(|(a, b)| {
+                let (a, b) = (frame(*a), frame(*b));
+                let w = |p: usize| a + (b - a) * p / 100;
+                valid[w(lo)..=w(hi)].iter().all(|v| *v)
+            })
+            .cloned()
+            .collect();
+        let mean = |x: &[f64], st: &[(f64, f64)]| {
+            let c = per_stride(time, x, st, 101);
+            (0..101).map(|k| c.iter().map(|v| v[k]).sum::<f64>() / c.len() as f64).collect::<Vec<f64>>()
+        };
+        for (j, name, sign) in MOMENT_JOINTS {
+            let nx = nexus_moment(&t.0, time, s, name, true);
+            let ours: Vec<f64> = r.result.moment[j].iter().map(|m| sign * m).collect();
+            let (o, n) = (mean(&ours, &good), mean(&nx, &good));
+            let (po, pn) = (peak(&o, lo, hi), peak(&n, lo, hi));
+            let (rel, e) = ((po - pn) / pn, rms(&o[lo..=hi], &n[lo..=hi]));
+            let whole = rms(&mean(&ours, &all), &mean(&nx, &all));
+            eprintln!(
+                "{s:?} {name}: {} strides, peak {po:.3} vs Nexus {pn:.3} ({:+.1} %), RMS {e:.3}; whole cycle, all strides, RMS {whole:.3} N m/kg",
+                good.len(),
+                100.0 * rel
+            );
+            out.push((s, name, good.len(), rel, e, whole));
+        }
+    }
+    out
+}
+
+#[test]
+fn distal_3d_moments_match_nexus_plug_in_gait() {
+    // Newton-Euler in 3-D on the file's Plug-in Gait segments, each moment on the distal
+    // segment's lateral axis as Plug-in Gait reports it, against the trial's Nexus moments
+    // (LAnkleMoment ... RHipMoment, X; hip and knee extensor, ankle plantarflexor positive)
+    // low-passed at 6 Hz (see nexus_moments_carry_noise_above_the_cut_off), on the strides
+    // where Nexus's loads are the feet's (see nexus_loads_valid: 8 left, 3 right). Single-
+    // support peaks within 20 % at every joint on both sides, and the single-support curves
+    // within an RMS of 0.06 N m/kg.
+    let a = moment_agreement(trial_with_3d_moments());
+    for &(s, name, n, rel, e, _) in &a {
+        assert!(n >= 3, "{s:?}: {n} strides");
+        assert!(rel.abs() < 0.20, "{s:?} {name}: peak {:+.1} %", 100.0 * rel);
+        assert!(e < 0.06, "{s:?} {name}: RMS {e:.3} N m/kg");
+    }
+}
+
+#[test]
+fn sagittal_moments_miss_what_the_distal_axes_catch() {
+    // The same comparison for the planar model on the same (Plug-in Gait) joint centres: the
+    // moment about the normal of the plane of progression is not Plug-in Gait's flexion
+    // moment, which is about the distal segment's own lateral axis, and the two part where the
+    // thigh or shank turns out of the plane.
+    let sagittal = moment_agreement(trial_with_model_centres());
+    let distal = moment_agreement(trial_with_3d_moments());
+    let worst = |v: &[(Side, &str, usize, f64, f64, f64)]| v.iter().map(|x| x.3.abs()).fold(0.0, f64::max);
+    let mean_rms =
+        |v: &[(Side, &str, usize, f64, f64, f64)]| v.iter().map(|x| x.4).sum::<f64>() / v.len() as f64;
+    eprintln!(
+        "worst peak: sagittal {:.1} %, distal-3d {:.1} %; mean RMS {:.3} vs {:.3} N m/kg",
+        100.0 * worst(&sagittal),
+        100.0 * worst(&distal),
+        mean_rms(&sagittal),
+        mean_rms(&distal)
+    );
+    assert!(worst(&distal) < worst(&sagittal));
+    assert!(mean_rms(&distal) < mean_rms(&sagittal));
+}
+
+#[test]
+fn distal_3d_moments_need_the_plug_in_gait_segments() {
+    let mut c = trial_file();
+    for l in ["LFEA", "RTIL"] {
+        let k = c.point_index(l).unwrap();
+        c.point_labels[k] = format!("X{l}");
+    }
+    let settings = |joint_centres, sides| TrialSettings {
+        filter: FilterSettings { cutoff_hz: 6.0, start: PassStart::Reset },
+        anthro: Anthropometry::winter(),
+        mass_kg: None,
+        fz_threshold: 20.0,
+        sides,
+        joint_centres,
+        moments: Moments::Distal3d,
+    };
+    let both = vec![Side::Left, Side::Right];
+    let e = c3d_inverse(&c, &settings(JointCentres::Model, both.clone())).unwrap_err().to_string();
+    assert!(e.contains("missing: LFEA, RTIL") && e.contains("treadmill_events.c3d"), "{e}");
+    // One side asks only for its own segments.
+    let e = c3d_inverse(&c, &settings(JointCentres::Model, vec![Side::Left])).unwrap_err().to_string();
+    assert!(e.contains("missing: LFEA") && !e.contains("RTIL"), "{e}");
+    let e = c3d_inverse(&trial_file(), &settings(JointCentres::Markers, both)).unwrap_err().to_string();
+    assert!(e.contains("joint centres"), "{e}");
 }

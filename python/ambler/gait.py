@@ -95,13 +95,16 @@ def gait_trial(
     segments: str | None = None,
     preset: str | None = None,
     side: str = "both",
-    joint_centres: str = "markers",
+    joint_centres: str | None = None,
+    moments: str | None = None,
 ) -> GaitTrial:
     """Inverse dynamics of a trial's legs, as ``ambler gait inverse FILE`` with the same
     options: ``mass`` [kg] (from the C3D file's PROCESSING:Bodymass by default), ``cutoff``
     [Hz] (6, or 4 with ``preset="leg2d"``), ``filter`` (``"butterworth"`` or ``"leg2d"``),
     ``segments`` (``"winter"``, ``"leg2d"`` or a TOML file), ``side`` (``"left"``,
-    ``"right"``, ``"both"``), ``joint_centres`` (``"markers"`` or ``"model"``). Bad options
+    ``"right"``, ``"both"``), ``joint_centres`` (``"markers"`` or ``"model"``; ``"markers"`` by
+    default, ``"model"`` with 3-D moments), ``moments`` (``"sagittal"``, the default, or
+    ``"distal-3d"``: 3-D Newton-Euler on a C3D file's Plug-in Gait segments). Bad options
     raise :class:`ParameterError`, an unreadable or malformed file :class:`TrialFileError`."""
     return GaitTrial(
         _ambler.gait_trial(
@@ -113,5 +116,6 @@ def gait_trial(
             preset,
             side,
             joint_centres,
+            moments,
         )
     )

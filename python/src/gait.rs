@@ -29,7 +29,7 @@ fn from_biomech(e: BiomechError) -> PyErr {
 /// mean cycle of every report quantity.
 #[pyfunction]
 #[pyo3(signature = (file, mass = None, cutoff = None, filter = None, segments = None, preset = None,
-                    side = "both".to_string(), joint_centres = "markers".to_string()))]
+                    side = "both".to_string(), joint_centres = None, moments = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn gait_trial<'py>(
     py: Python<'py>,
@@ -40,9 +40,10 @@ pub fn gait_trial<'py>(
     segments: Option<String>,
     preset: Option<String>,
     side: String,
-    joint_centres: String,
+    joint_centres: Option<String>,
+    moments: Option<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let request = TrialRequest { file, mass, cutoff, filter, segments, preset, side, joint_centres };
+    let request = TrialRequest { file, mass, cutoff, filter, segments, preset, side, joint_centres, moments };
     let a = py.detach(|| analyse(&request)).map_err(from_biomech)?;
     trial_dict(py, &a)
 }

@@ -12,7 +12,7 @@ use crate::biomech::io::gatk::read_gatk;
 use crate::biomech::io::{C3d, Table};
 use crate::biomech::leg2d::{FilterSettings, leg2d_inverse, plate_of, side_of};
 use crate::biomech::signal::PassStart;
-use crate::biomech::trial::{JointCentres, Side, TrialSettings, c3d_inverse};
+use crate::biomech::trial::{JointCentres, Moments, Side, TrialSettings, c3d_inverse};
 use std::path::{Path, PathBuf};
 
 /// Points of the normalised gait cycle: 0, 1, ..., 100 %.
@@ -37,8 +37,13 @@ pub struct TrialRequest {
     pub preset: Option<String>,
     /// `left`, `right` or `both`.
     pub side: String,
-    /// Joint centres of a C3D trial: `markers` or `model` (the file's Plug-in Gait bones).
-    pub joint_centres: String,
+    /// Joint centres of a C3D trial: `markers` or `model` (the file's Plug-in Gait bones);
+    /// `None` takes `markers` for sagittal moments and `model` for `distal-3d`.
+    pub joint_centres: Option<String>,
+    /// Moments of a C3D trial: `sagittal` (the planar model, the default) or `distal-3d`
+    /// (3-D Newton-Euler on the file's Plug-in Gait segments, flexion moments on the distal
+    /// segment's axes as Plug-in Gait reports them).
+    pub moments: Option<String>,
 }
 
 impl TrialRequest {
@@ -52,7 +57,8 @@ impl TrialRequest {
             segments: None,
             preset: None,
             side: "both".into(),
-            joint_centres: "markers".into(),
+            joint_centres: None,
+            moments: None,
         }
     }
 
@@ -99,11 +105,27 @@ impl TrialRequest {
         })
     }
 
-    fn joint_centres(&self) -> Result<JointCentres> {
-        match self.joint_centres.as_str() {
-            "markers" => Ok(JointCentres::Markers),
-            "model" => Ok(JointCentres::Model),
-            other => Err(invalid(format!("joint-centres '{other}'"), "not one of: markers, model")),
+    fn moments(&self) -> Result<Moments> {
+        match self.moments.as_deref().unwrap_or("sagittal") {
+            "sagittal" => Ok(Moments::Sagittal),
+            "distal-3d" => Ok(Moments::Distal3d),
+            other => Err(invalid(format!("moments '{other}'"), "not one of: sagittal, distal-3d")),
+        }
+    }
+
+    fn joint_centres(&self, moments: Moments) -> Result<JointCentres> {
+        match (self.joint_centres.as_deref(), moments) {
+            (None | Some("markers"), Moments::Sagittal) => Ok(JointCentres::Markers),
+            (None | Some("model"), Moments::Distal3d) | (Some("model"), Moments::Sagittal) => {
+                Ok(JointCentres::Model)
+            }
+            (Some("markers"), Moments::Distal3d) => Err(invalid(
+                "joint-centres 'markers'",
+                "--moments distal-3d takes its joint centres with its segment axes from the file's Plug-in Gait segments (FEP, FEO, TIO); leave --joint-centres out or give model",
+            )),
+            (Some(other), _) => {
+                Err(invalid(format!("joint-centres '{other}'"), "not one of: markers, model"))
+            }
         }
     }
 }
@@ -245,6 +267,7 @@ pub fn is_c3d(path: &Path) -> bool {
 pub fn analyse(t: &TrialRequest) -> Result<Analysis> {
     let (filter, anthro) = t.settings()?;
     let sides = t.sides()?;
+    t.moments()?;
     if let Some(m) = t.mass
         && !(m > 0.0 && m <= 500.0)
     {
@@ -264,6 +287,8 @@ fn analyse_c3d(
     sides: Vec<Side>,
 ) -> Result<Analysis> {
     let file = t.file.display().to_string();
+    let moments = t.moments()?;
+    let joint_centres = t.joint_centres(moments)?;
     let c3d = C3d::read(&t.file)?;
     let settings = TrialSettings {
         filter,
@@ -271,7 +296,8 @@ fn analyse_c3d(
         mass_kg: t.mass,
         fz_threshold: 20.0,
         sides,
-        joint_centres: t.joint_centres()?,
+        joint_centres,
+        moments,
     };
     let trial = c3d_inverse(&c3d, &settings)?;
     let mut out_sides = Vec::new();
@@ -320,10 +346,12 @@ fn analyse_c3d(
             f[0],
             f[1],
             f[2],
-            if settings.joint_centres == JointCentres::Model {
-                "; joint centres from the file's model outputs"
-            } else {
-                ""
+            match (settings.moments, settings.joint_centres) {
+                (Moments::Distal3d, _) => {
+                    "; joint centres from the file's model outputs; moments, forces and powers by 3-D Newton-Euler on its Plug-in Gait segments, flexion moments on the distal segment's lateral axis"
+                }
+                (Moments::Sagittal, JointCentres::Model) => "; joint centres from the file's model outputs",
+                (Moments::Sagittal, JointCentres::Markers) => "",
             }
         ),
         filter,
@@ -340,9 +368,15 @@ fn analyse_gatk(
     sides: Vec<Side>,
 ) -> Result<Analysis> {
     let file = t.file.display().to_string();
-    if t.joint_centres != "markers" {
+    if let Some(what) = t
+        .joint_centres
+        .as_deref()
+        .filter(|j| *j != "markers")
+        .map(|j| format!("joint-centres {j}"))
+        .or_else(|| t.moments.as_deref().filter(|m| *m != "sagittal").map(|m| format!("moments {m}")))
+    {
         return Err(invalid(
-            format!("joint-centres {}", t.joint_centres),
+            what,
             format!(
                 "needs a C3D file with model outputs; {file} is GaitAnalysisToolKit text, whose joints are its markers"
             ),

@@ -29,10 +29,13 @@ use crate::biomech::anthropometry::Anthropometry;
 use crate::biomech::error::{BiomechError, Result};
 use crate::biomech::events::{EventKind, GaitEvent, force_events, kinematic_events, times};
 use crate::biomech::inverse::{GRAVITY, LegResult, LegTracks, inverse_dynamics};
+use crate::biomech::inverse3d::{Load3, inverse_dynamics_3d};
 use crate::biomech::io::{C3d, force_plates, plate_load};
 use crate::biomech::leg2d::{FilterSettings, check_mass};
 use crate::biomech::segments::Track;
 use crate::biomech::signal::lowpass_values;
+use crate::biomech::trial3d::{check_segments, plug_in_gait_leg};
+use crate::biomech::vec3::{add, cross, dot, mid, scale, sub, unit};
 
 /// Left or right.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,6 +77,19 @@ pub struct TrialSettings {
     pub fz_threshold: f64,
     pub sides: Vec<Side>,
     pub joint_centres: JointCentres,
+    pub moments: Moments,
+}
+
+/// Which joint moments a C3D trial gives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Moments {
+    /// The planar model's moments about the normal of the plane of progression.
+    #[default]
+    Sagittal,
+    /// Newton-Euler in 3-D on the file's Plug-in Gait segments (`crate::biomech::inverse3d`),
+    /// each joint's flexion moment on the distal segment's lateral axis, as Plug-in Gait
+    /// reports it; the angles stay the planar model's on the model's joint centres.
+    Distal3d,
 }
 
 /// Where the hip, knee and ankle joint centres come from.
@@ -131,28 +147,6 @@ pub struct TrialResult {
 
 /// A 3-D trajectory.
 pub type Points = Vec<[f64; 3]>;
-
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn scale(a: [f64; 3], k: f64) -> [f64; 3] {
-    [a[0] * k, a[1] * k, a[2] * k]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-fn unit(a: [f64; 3]) -> [f64; 3] {
-    scale(a, 1.0 / dot(a, a).sqrt())
-}
-fn mid(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    scale(add(a, b), 0.5)
-}
 
 /// The lab's up axis: +Y when POINT:Y_SCREEN says so, +Z otherwise.
 fn lab_up(c3d: &C3d) -> [f64; 3] {
@@ -278,6 +272,16 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
     }
     let plane = SagittalPlane::of(c3d)?;
     let (to_m, up, forward) = (plane.to_m, plane.up, plane.forward);
+    let normal = cross(forward, up);
+    if settings.moments == Moments::Distal3d {
+        if settings.joint_centres != JointCentres::Model {
+            return Err(BiomechError::Invalid {
+                what: c3d.path.clone(),
+                reason: "3-D moments on the distal segments take the joint centres of the file's Plug-in Gait segments; use the model's joint centres".into(),
+            });
+        }
+        check_segments(c3d, &settings.sides)?;
+    }
     let marker = |label: &str| plane.marker(c3d, label);
     let project = |p: [f64; 3]| plane.project(p);
     let time: Vec<f64> = (0..n).map(|i| c3d.frame_time(i)).collect();
@@ -373,30 +377,58 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
         let plates: Vec<usize> =
             (0..loads.len()).filter(|&k| owner[k].iter().any(|&o| o as usize == si)).collect();
         let mut load = vec![[0.0; 3]; n];
+        let mut load3 = vec![Load3::default(); n];
         let mut vertical_grf_bw = vec![0.0; n];
         let mut events = Vec::new();
         if !plates.is_empty() {
-            // This foot's sagittal force and its moment about the origin, and its vertical force.
-            let mut ch =
-                [vec![0.0; n_analog_samples], vec![0.0; n_analog_samples], vec![0.0; n_analog_samples]];
+            // This foot's ground reaction per kg in lab axes: the force and its moment about the
+            // lab origin (centre of pressure x force, plus the free moment about the plates'
+            // vertical, lab Z), and its vertical force.
+            let mut foot = vec![Load3::default(); n_analog_samples];
             let mut fz = vec![0.0; n_analog_samples];
             for &k in &plates {
                 let l = &loads[k];
                 for s in (0..n_analog_samples).filter(|&s| owner[k][s] as usize == si) {
-                    let fs = project(l.force[s]);
-                    let c = project(scale(l.cop[s], to_m));
-                    ch[0][s] += fs[0] / mass;
-                    ch[1][s] += fs[1] / mass;
-                    ch[2][s] += (c[0] * fs[1] - c[1] * fs[0]) / mass;
-                    fz[s] += l.force[s][2];
+                    let force = l.force[s];
+                    let moment =
+                        add(cross(scale(l.cop[s], to_m), force), [0.0, 0.0, l.free_moment[s] * to_m]);
+                    foot[s].force = add(foot[s].force, scale(force, 1.0 / mass));
+                    foot[s].moment = add(foot[s].moment, scale(moment, 1.0 / mass));
+                    fz[s] += force[2];
                 }
             }
-            let filtered: Vec<Vec<f64>> =
-                ch.iter().map(|c| lowpass_values(&analog_time, c, f.cutoff_hz, f.start)).collect();
-            for i in 0..n {
-                let s = (i * per_frame).min(n_analog_samples.saturating_sub(1));
-                load[i] = [filtered[0][s], filtered[1][s], filtered[2][s]];
-                vertical_grf_bw[i] = fz[s] / (mass * GRAVITY);
+            let filtered = |g: &dyn Fn(&Load3) -> f64| {
+                lowpass_values(&analog_time, &foot.iter().map(g).collect::<Vec<_>>(), f.cutoff_hz, f.start)
+            };
+            let at_frame = |i: usize| (i * per_frame).min(n_analog_samples.saturating_sub(1));
+            match settings.moments {
+                // The sagittal load, (F . forward, F . up) and the moment about the plane's normal
+                // (`x F_y - y F_x` at the centre of pressure; the free moment has no part in it).
+                Moments::Sagittal => {
+                    let ch = [
+                        filtered(&|l| dot(l.force, forward)),
+                        filtered(&|l| dot(l.force, up)),
+                        filtered(&|l| dot(l.moment, normal)),
+                    ];
+                    for (i, l) in load.iter_mut().enumerate() {
+                        *l = ch.each_ref().map(|c| c[at_frame(i)]);
+                    }
+                }
+                // The whole load filtered, and its projection for the sagittal angles.
+                Moments::Distal3d => {
+                    let fc = [0, 1, 2].map(|k| filtered(&|l| l.force[k]));
+                    let mc = [0, 1, 2].map(|k| filtered(&|l| l.moment[k]));
+                    for i in 0..n {
+                        let s = at_frame(i);
+                        let l3 =
+                            Load3 { force: fc.each_ref().map(|c| c[s]), moment: mc.each_ref().map(|c| c[s]) };
+                        load[i] = [dot(l3.force, forward), dot(l3.force, up), dot(l3.moment, normal)];
+                        load3[i] = l3;
+                    }
+                }
+            }
+            for (i, v) in vertical_grf_bw.iter_mut().enumerate() {
+                *v = fz[at_frame(i)] / (mass * GRAVITY);
             }
             events = force_events(&analog_time, &fz, settings.fz_threshold, 0.05);
         }
@@ -411,7 +443,16 @@ pub fn c3d_inverse(c3d: &C3d, settings: &TrialSettings) -> Result<TrialResult> {
             foot_from: ankle_t,
             foot_to: toe_t.clone(),
         };
-        let result = inverse_dynamics(&time, &leg, &load, &settings.anthro);
+        let mut result = inverse_dynamics(&time, &leg, &load, &settings.anthro);
+        if settings.moments == Moments::Distal3d {
+            let leg3 = plug_in_gait_leg(c3d, &plane, side, &time, f)?;
+            let r3 = inverse_dynamics_3d(&leg3, &load3, &settings.anthro, up);
+            for j in 0..3 {
+                result.force[j] = [0, 1].map(|k| r3.force[j].iter().map(|v| plane.project(*v)[k]).collect());
+            }
+            result.moment = r3.flexion_moment;
+            result.power = r3.power;
+        }
         let pelvis_x: Vec<f64> = pelvis_top_t.p.iter().map(|q| q[0]).collect();
         let heel_rel: Vec<f64> = heel_t.p.iter().zip(&pelvis_x).map(|(q, px)| q[0] - px).collect();
         let toe_rel: Vec<f64> = toe_t.p.iter().zip(&pelvis_x).map(|(q, px)| q[0] - px).collect();

@@ -51,9 +51,15 @@ pub struct TrialArgs {
     #[arg(long, default_value = "both")]
     pub side: String,
     /// Joint centres of a C3D trial: markers (Harrington hip, epicondyle and malleolus
-    /// mid-points) or model (the file's Plug-in Gait bones FEP, FEO, TIO).
-    #[arg(long, default_value = "markers")]
-    pub joint_centres: String,
+    /// mid-points) or model (the file's Plug-in Gait bones FEP, FEO, TIO) [default: markers;
+    /// model with --moments distal-3d].
+    #[arg(long)]
+    pub joint_centres: Option<String>,
+    /// Moments of a C3D trial: sagittal (the planar model) or distal-3d (3-D Newton-Euler on
+    /// the file's Plug-in Gait segments, flexion moments on the distal segment's axes, as
+    /// Plug-in Gait reports them) [default: sagittal].
+    #[arg(long)]
+    pub moments: Option<String>,
 }
 
 impl TrialArgs {
@@ -67,7 +73,8 @@ impl TrialArgs {
             segments: None,
             preset: None,
             side: "both".into(),
-            joint_centres: "markers".into(),
+            joint_centres: None,
+            moments: None,
         }
     }
 }
@@ -133,6 +140,7 @@ impl TrialArgs {
             preset: self.preset.clone(),
             side: self.side.clone(),
             joint_centres: self.joint_centres.clone(),
+            moments: self.moments.clone(),
         }
     }
 }

@@ -23,7 +23,7 @@ use crate::biomech::io::C3d;
 use crate::biomech::leg2d::FilterSettings;
 use crate::biomech::segments::{Track, axis_motion};
 use crate::biomech::signal::PassStart;
-use crate::biomech::trial::{JointCentres, Side, TrialSettings, c3d_inverse};
+use crate::biomech::trial::{JointCentres, Moments, Side, TrialSettings, c3d_inverse};
 use std::f64::consts::PI;
 
 /// Harmonics of each joint's series (up to 12 / T, about 11 Hz at a stride of 1.1 s: above
@@ -164,6 +164,7 @@ pub fn default_settings() -> TrialSettings {
         fz_threshold: 20.0,
         sides: vec![Side::Left, Side::Right],
         joint_centres: JointCentres::Markers,
+        moments: Moments::Sagittal,
     }
 }
 

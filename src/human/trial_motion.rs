@@ -23,7 +23,7 @@ use crate::biomech::leg2d::FilterSettings;
 use crate::biomech::segments::{SegmentMotion, Track, axis_motion};
 use crate::biomech::signal::PassStart;
 use crate::biomech::trial::{
-    JointCentres, SagittalPlane, Side, SideResult, TrialSettings, c3d_inverse, strikes_and_offs,
+    JointCentres, Moments, SagittalPlane, Side, SideResult, TrialSettings, c3d_inverse, strikes_and_offs,
 };
 use crate::human::error::Result;
 use std::f64::consts::FRAC_PI_2;
@@ -71,6 +71,7 @@ pub fn default_settings(mass_kg: Option<f64>) -> TrialSettings {
         fz_threshold: 20.0,
         sides: vec![Side::Left, Side::Right],
         joint_centres: JointCentres::Markers,
+        moments: Moments::Sagittal,
     }
 }
 

@@ -17,6 +17,7 @@
 
 use super::c3d::C3d;
 use crate::biomech::error::{BiomechError, Result};
+use crate::biomech::vec3::{cross, sub, unit};
 
 /// One plate's geometry and channels.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,19 +46,6 @@ pub struct PlateLoad {
     /// Free moment about the vertical at the centre of pressure [N point-unit]; NaN where F_z
     /// is below the threshold.
     pub free_moment: Vec<f64>,
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-
-fn unit(a: [f64; 3]) -> [f64; 3] {
-    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-    [a[0] / n, a[1] / n, a[2] / n]
 }
 
 impl ForcePlate {
