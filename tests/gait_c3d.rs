@@ -407,7 +407,7 @@ fn nexus_moments_carry_noise_above_the_cut_off() {
 /// load of each foot equals its own plate's. In 7 of the 10 right strides the right heel lands
 /// on the left belt and stays there for up to 0.45 s (up to 490 N): Nexus then puts that load
 /// on the left foot, in the air, and leaves it out of the right's.
-fn nexus_loads_valid(t: &(C3d, TrialResult)) -> Vec<bool> {
+fn nexus_loads_valid(t: &'static (C3d, TrialResult)) -> Vec<bool> {
     let plates = force_plates(&t.0).unwrap();
     let loads: Vec<_> = plates.iter().map(|p| plate_load(&t.0, p, 20.0)).collect();
     let per_frame = t.0.analog_per_frame();
