@@ -423,6 +423,9 @@ fn nexus_loads_valid(t: &'static (C3d, TrialResult)) -> Vec<bool> {
         .collect()
 }
 
+/// (side, joint, strides, relative peak difference, RMS, whole-cycle RMS, peak difference).
+type Agreement = (Side, &'static str, usize, f64, f64, f64, f64);
+
 /// Single support, % of the gait cycle.
 const SINGLE_SUPPORT: (usize, usize) = (12, 48);
 
@@ -430,8 +433,8 @@ const SINGLE_SUPPORT: (usize, usize) = (12, 48);
 /// single-support peak's relative difference and the RMS difference over single support, on
 /// the strides whose single support has Nexus's loads right (`nexus_loads_valid`); and the
 /// RMS difference over the whole cycle of every stride. Returns (side, joint, strides used,
-/// peak, RMS, whole-cycle RMS).
-fn moment_agreement(t: &'static (C3d, TrialResult)) -> Vec<(Side, &'static str, usize, f64, f64, f64)> {
+/// relative peak difference, RMS, whole-cycle RMS, absolute peak difference).
+fn moment_agreement(t: &'static (C3d, TrialResult)) -> Vec<Agreement> {
     let valid = nexus_loads_valid(t);
     let (lo, hi) = SINGLE_SUPPORT;
     let mut out = Vec::new();
@@ -465,7 +468,7 @@ fn moment_agreement(t: &'static (C3d, TrialResult)) -> Vec<(Side, &'static str, 
                 good.len(),
                 100.0 * rel
             );
-            out.push((s, name, good.len(), rel, e, whole));
+            out.push((s, name, good.len(), rel, e, whole, po - pn));
         }
     }
     out
@@ -484,10 +487,10 @@ fn distal_3d_moments_match_nexus_plug_in_gait() {
     // 0.1 N m/kg (measured +0.050 / +0.067, i.e. +42 / +55 %): a relative bound on it says
     // nothing.
     let a = moment_agreement(trial_with_3d_moments());
-    for &(s, name, n, rel, e, _) in &a {
+    for &(s, name, n, rel, e, _, abs) in &a {
         assert!(n >= 3, "{s:?}: {n} strides");
         if name == "Hip" {
-            assert!(rel.abs() * 0.121 < 0.1, "{s:?} {name}: peak {:+.1} %", 100.0 * rel);
+            assert!(abs.abs() < 0.1, "{s:?} {name}: peak {abs:+.3} N m/kg");
         } else {
             assert!(rel.abs() < 0.20, "{s:?} {name}: peak {:+.1} %", 100.0 * rel);
         }
@@ -503,9 +506,8 @@ fn sagittal_moments_miss_what_the_distal_axes_catch() {
     // thigh or shank turns out of the plane.
     let sagittal = moment_agreement(trial_with_model_centres());
     let distal = moment_agreement(trial_with_3d_moments());
-    let worst = |v: &[(Side, &str, usize, f64, f64, f64)]| v.iter().map(|x| x.3.abs()).fold(0.0, f64::max);
-    let mean_rms =
-        |v: &[(Side, &str, usize, f64, f64, f64)]| v.iter().map(|x| x.4).sum::<f64>() / v.len() as f64;
+    let worst = |v: &[Agreement]| v.iter().map(|x| x.3.abs()).fold(0.0, f64::max);
+    let mean_rms = |v: &[Agreement]| v.iter().map(|x| x.4).sum::<f64>() / v.len() as f64;
     eprintln!(
         "worst peak: sagittal {:.1} %, distal-3d {:.1} %; mean RMS {:.3} vs {:.3} N m/kg",
         100.0 * worst(&sagittal),
