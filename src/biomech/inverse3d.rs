@@ -168,13 +168,11 @@ mod tests {
         let force = [0.0, 0.0, GRAVITY];
         let load = vec![Load3 { force, moment: cross(cop, force) }; n];
         let r = inverse_dynamics_3d(&f, &load, &a, [0.0, 0.0, 1.0]);
-        // Moment of the load and of the weights below each joint about the +x (lateral) axis:
-        // M_x = -(sum of y_i F_z,i) over the forces below the joint, relative to the joint.
+        // The foot in equilibrium about the ankle P: M_p + (cop - P) x F + (c - P) x m g = 0;
+        // about +x, (r x F)_x = r_y F_z for vertical forces.
         let g = GRAVITY;
         let foot_c = [0.0, -0.075, 0.05];
-        let ankle_m = -((cop[1] - ankle[1]) * g - (foot_c[1] - ankle[1]) * a.foot.mass_fraction * g);
-        // internal moment on the foot balances the external one
-        let expect_ankle = -ankle_m;
+        let expect_ankle = -((cop[1] - ankle[1]) * g - (foot_c[1] - ankle[1]) * a.foot.mass_fraction * g);
         assert!(
             (r.flexion_moment[2][0] - expect_ankle).abs() < 1e-12,
             "{} vs {expect_ankle}",
