@@ -107,7 +107,7 @@ impl<const N: usize> BasinSpec<N> {
 /// linearised at the gait (`x_k - x* ~ radius^k (x_0 - x*)`). `None` for a gait that does not
 /// attract (`radius >= 1`); 0 for a start already within reach.
 pub fn steps_to_settle(radius: f64, distance: f64) -> Option<usize> {
-    if !(radius.is_finite() && radius >= 0.0 && radius < 1.0 && distance.is_finite()) {
+    if !((0.0..1.0).contains(&radius) && distance.is_finite()) {
         return None;
     }
     if distance < SAME_STATE || radius == 0.0 {
