@@ -148,7 +148,9 @@ def main():
         py_csv, rs_csv = os.path.join(d, "python.csv"), os.path.join(d, "ambler.csv")
         py = best_of(lambda: pipeline(TRIAL, py_csv), args.repeat)
         cmd = [ambler, "gait", "inverse", TRIAL, "--out", rs_csv]
-        rs = best_of(lambda: subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL), args.repeat)
+        # write-only: ambler takes a read-write /dev/null (subprocess.DEVNULL) for a closed stdout
+        with open(os.devnull, "w") as null:
+            rs = best_of(lambda: subprocess.run(cmd, check=True, stdout=null), args.repeat)
     print(f"python (ezc3d {ezc3d.__version__ if hasattr(ezc3d, '__version__') else '?'}, numpy, scipy): best {py[0] * 1e3:.1f} ms, median {py[1] * 1e3:.1f} ms")
     print(f"ambler gait inverse (whole process): best {rs[0] * 1e3:.1f} ms, median {rs[1] * 1e3:.1f} ms")
     print(f"ratio python / ambler (best): {py[0] / rs[0]:.1f}")
