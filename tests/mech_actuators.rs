@@ -7,39 +7,15 @@
 //! (Goswami et al. 1998, with McGeer's 1991 hip torque and push-off); and the checks (ground
 //! force, knee lock, lift-off after the push) see the actuators' forces and impulses.
 
+#[path = "support/built.rs"]
+mod built;
 use ambler::control::{Actuated, HipTorque, PushoffImpulse, PushoffSize, TorsoPd};
 use ambler::gait::find_gaits;
 use ambler::hybrid::HybridModel;
 use ambler::mech::{self, MAX_LINKS};
 use ambler::num::Options;
-use ambler::walkers::{
-    AnyWalker, CompassGait, FileDrive, ForceInput, Impulses, MechPlant, MechWalker, Walker, build,
-};
-
-fn sets(set: &[&str]) -> Vec<String> {
-    set.iter().map(|s| s.to_string()).collect()
-}
-
-fn walker4(name: &str, set: &[&str]) -> MechWalker<4> {
-    match build(name, &sets(set)).unwrap() {
-        AnyWalker::Mech4(w) => w,
-        _ => panic!("{name} is 4-dimensional"),
-    }
-}
-
-fn walker6(name: &str, set: &[&str]) -> MechWalker<6> {
-    match build(name, &sets(set)).unwrap() {
-        AnyWalker::Mech6(w) => w,
-        _ => panic!("{name} is 6-dimensional"),
-    }
-}
-
-fn compass(set: &[&str]) -> CompassGait {
-    match build("compass", &sets(set)).unwrap() {
-        AnyWalker::Compass(w) => w,
-        _ => panic!("compass is the closed form"),
-    }
-}
+use ambler::walkers::{FileDrive, ForceInput, Impulses, MechPlant, Walker};
+use built::{compass, walker4, walker6};
 
 /// States with angles in (-0.3, 0.3) and rates in (-0.75, 0.75).
 fn states<const N: usize>(count: usize) -> Vec<[f64; N]> {

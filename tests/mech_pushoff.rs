@@ -3,6 +3,8 @@
 //! (`walkers/compass_pushoff.rs`); level-ground gaits with the work in equal to the collision
 //! loss; the exact stride Jacobian against finite differences; bad input.
 
+#[path = "support/built.rs"]
+mod built;
 #[path = "support/jacobian.rs"]
 mod jacobian;
 use ambler::control::step_energy;
@@ -11,33 +13,9 @@ use ambler::hybrid::HybridModel;
 use ambler::mech;
 use ambler::num::Options;
 use ambler::real::jacobian;
-use ambler::walkers::{AnyWalker, CompassGait, MechWalker, Walker, WalkerFile, build};
+use ambler::walkers::{Walker, WalkerFile, build};
+use built::{compass, sets, walker4, walker6};
 use jacobian::assert_jacobian_matches_fd;
-
-fn sets(set: &[&str]) -> Vec<String> {
-    set.iter().map(|s| s.to_string()).collect()
-}
-
-fn walker4(name: &str, set: &[&str]) -> MechWalker<4> {
-    match build(name, &sets(set)).unwrap() {
-        AnyWalker::Mech4(w) => w,
-        _ => panic!("{name} is 4-dimensional"),
-    }
-}
-
-fn walker6(name: &str, set: &[&str]) -> MechWalker<6> {
-    match build(name, &sets(set)).unwrap() {
-        AnyWalker::Mech6(w) => w,
-        _ => panic!("{name} is 6-dimensional"),
-    }
-}
-
-fn compass(set: &[&str]) -> CompassGait {
-    match build("compass", &sets(set)).unwrap() {
-        AnyWalker::Compass(w) => w,
-        _ => panic!("compass is the closed form"),
-    }
-}
 
 /// Pre-impact-like states: stance leg behind, swing leg ahead, both rates forward.
 fn states<const N: usize>(count: usize) -> Vec<[f64; N]> {
