@@ -79,10 +79,32 @@ pub enum AmblerError {
     NoControlAuthority { input: String, what: String, derivative: f64 },
     #[error("footholds file, line {line}: '{text}' {reason}")]
     BadFoothold { line: usize, text: String, reason: String },
-    #[error("terrain: {message}")]
-    BadTerrain { message: String },
-    #[error("design search: {message}")]
-    BadDesign { message: String },
+    #[error("terrain: {0}")]
+    Terrain(#[from] crate::gait::TerrainError),
+    #[error("design search: {0}")]
+    Design(#[from] crate::design::DesignError),
+    #[error("inconsistent parameters: {0}")]
+    FixedStride(#[from] crate::gait::FixedStrideError),
+    #[error("inconsistent parameters: {0}")]
+    Tree(#[from] crate::mech::multibody::TreeError),
+    #[error("inconsistent parameters: {origin}: the walker's total mass is {}, must be > 0", crate::io::shortest(*.total))]
+    Massless { origin: String, total: f64 },
+    #[error(
+        "inconsistent parameters: passive slope for step alpha0 = {alpha0} (valid (0, 0.6)), gait {gait} (0 or 1)"
+    )]
+    PassiveStepOutOfRange { alpha0: f64, gait: usize },
+    #[error("inconsistent parameters: no passive gait {gait} on slope {slope}: {failures}")]
+    NoPassiveGait { gait: usize, slope: f64, failures: String },
+    #[error("inconsistent parameters: {0}")]
+    Export(#[from] crate::export::ExportError),
+    #[error(
+        "inconsistent parameters: {origin}: a {dim}-dimensional state is not supported (walker files run with {supported})"
+    )]
+    UnsupportedStateSize { origin: String, dim: usize, supported: &'static str },
+    #[error(
+        "inconsistent parameters: {assignments} makes {field} (computed at {file}:{line}) invalid: it {message}"
+    )]
+    AssignmentInvalidates { assignments: String, field: String, file: String, line: usize, message: String },
     #[error("contour grid, {axis}: {message}")]
     BadGrid { axis: String, message: String },
     /// A grid axis `NAME:LO:HI` that cannot be read (the message names the flag).

@@ -149,3 +149,17 @@ fn writing_into_a_missing_folder_fails_cleanly() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("does not exist"));
 }
+
+/// Output discarded on a `/dev/null` opened for reading and writing (Python's
+/// `subprocess.DEVNULL`, systemd's `StandardOutput=null`) is meant, and runs; only a closed
+/// standard output is refused (`tests/fuzz_cli.rs` closes it).
+#[test]
+fn a_read_write_dev_null_is_accepted_as_standard_output() {
+    let null = std::fs::File::options().read(true).write(true).open("/dev/null").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_ambler"))
+        .args(["cycle", "simplest"])
+        .stdout(null)
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "exit {:?}: {}", o.status.code(), stderr(&o));
+}

@@ -2,6 +2,7 @@
 //! bad parameter is both an `AmblerError` and a `ValueError`), the messages are the library's.
 
 use ambler::AmblerError;
+use ambler::design::DesignError;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 
@@ -67,10 +68,17 @@ pub fn from_ambler(e: AmblerError) -> PyErr {
         | UnknownStateVariable { .. }
         | MissingStateVariables { .. }
         | BadFoothold { .. }
-        | BadTerrain { .. }
+        | Terrain(_)
+        | Export(_)
+        | UnsupportedStateSize { .. }
+        | AssignmentInvalidates { .. }
         | BadGrid { .. }
         | BadAxis { .. }
         | WalkerFile { .. } => parameter(message),
+        Design(DesignError::NoTangent | DesignError::Gradient { .. } | DesignError::NelderMead { .. }) => {
+            computation(message)
+        }
+        Design(_) => parameter(message),
         WalkerFileUnreadable { .. } => walker_file(message),
         _ => computation(message),
     }

@@ -49,35 +49,36 @@ pub fn finish_stdout() -> Result<()> {
 }
 
 /// Refuse to run with standard output closed (`ambler ... >&-`): the output would be lost.
-/// Rust's runtime reopens a closed descriptor 1 on `/dev/null` for reading and writing
-/// before `main`, so that is what a closed standard output looks like here (a shell's
-/// `> /dev/null` opens it write-only, and is accepted).
+/// Rust's runtime reopens a closed descriptor 1 on `/dev/null` before `main`, which then
+/// looks like any `/dev/null` (a shell's `> /dev/null`, Python's `subprocess.DEVNULL`,
+/// systemd's `StandardOutput=null`, all of which are meant and accepted). So the state of
+/// descriptor 1 is read before the runtime starts, by `STDOUT_AT_START`.
 pub fn require_stdout() -> Result<()> {
-    #[cfg(unix)]
-    {
-        // SAFETY: fcntl and fstat only read the descriptor's flags and status.
-        let flags = unsafe { libc::fcntl(1, libc::F_GETFL) };
-        let closed = flags == -1 || (flags & libc::O_ACCMODE == libc::O_RDWR && is_dev_null(1));
-        if closed {
-            bail!(
-                "standard output is closed, so the output would be lost; redirect it to a file or to /dev/null"
-            );
-        }
+    if STDOUT_CLOSED_AT_START.load(std::sync::atomic::Ordering::Relaxed) {
+        bail!(
+            "standard output is closed, so the output would be lost; redirect it to a file or to /dev/null"
+        );
     }
     Ok(())
 }
 
-/// True when descriptor `fd` is the `/dev/null` device.
-#[cfg(unix)]
-fn is_dev_null(fd: i32) -> bool {
-    use std::os::unix::fs::MetadataExt;
-    let Ok(null) = std::fs::metadata("/dev/null") else { return false };
-    // SAFETY: a zeroed stat is a valid buffer for fstat to fill.
-    let mut st: libc::stat = unsafe { std::mem::zeroed() };
-    // SAFETY: `st` is a valid, writable stat buffer.
-    let ok = unsafe { libc::fstat(fd, &mut st) } == 0;
-    ok && (st.st_mode & libc::S_IFMT) == libc::S_IFCHR && st.st_rdev as u64 == null.rdev()
+/// Whether descriptor 1 was closed when the process started.
+static STDOUT_CLOSED_AT_START: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Runs from the ELF `.init_array`, that is before Rust's runtime reopens closed standard
+/// descriptors: `fcntl(1, F_GETFD)` fails with `EBADF` exactly when descriptor 1 is closed.
+#[cfg(target_os = "linux")]
+extern "C" fn record_stdout_at_start() {
+    // SAFETY: F_GETFD only reads the descriptor's flags.
+    let closed = unsafe { libc::fcntl(1, libc::F_GETFD) } == -1;
+    STDOUT_CLOSED_AT_START.store(closed, std::sync::atomic::Ordering::Relaxed);
 }
+
+/// The constructor entry of `record_stdout_at_start`.
+#[cfg(target_os = "linux")]
+#[used]
+#[unsafe(link_section = ".init_array")]
+static STDOUT_AT_START: extern "C" fn() = record_stdout_at_start;
 
 /// `println!` through [`print_line`]: write errors end the run with a message, not a panic.
 macro_rules! outln {

@@ -38,18 +38,16 @@ pub fn mcgeer_eq15(alpha0: f64, gamma_g: f64, gamma: f64) -> f64 {
 /// method from the one before.
 pub fn passive_slope_for_step(alpha0: f64, gait: usize, options: Options) -> Result<f64> {
     if !(alpha0 > 0.0 && alpha0 < 0.6) || gait > 1 {
-        return Err(AmblerError::Inconsistent {
-            message: format!(
-                "passive slope for step alpha0 = {alpha0} (valid (0, 0.6)), gait {gait} (0 or 1)"
-            ),
-        });
+        return Err(AmblerError::PassiveStepOutOfRange { alpha0, gait });
     }
     let mut g0 = 0.009 * (alpha0 / 0.2).powi(3);
     let first = SimplestWalker::with_slope(g0)?;
     let search = find_gaits(&first, options);
     let Some(found) = search.gaits.get(gait) else {
-        return Err(AmblerError::Inconsistent {
-            message: format!("no passive gait {gait} on slope {g0}: {:?}", search.failures),
+        return Err(AmblerError::NoPassiveGait {
+            gait,
+            slope: g0,
+            failures: format!("{:?}", search.failures),
         });
     };
     let mut state = found.fixed_point.state;

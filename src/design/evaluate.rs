@@ -2,9 +2,10 @@
 //! is feasible. Evaluations are kept, so a search that comes back to a design (Nelder-Mead's
 //! shrink steps, a second scalarisation of a Pareto search) does not walk it again.
 
+use super::DesignError;
 use super::problem::{Constraint, Variable};
 use super::quantity::{Quantity, measure};
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::gait::{FixedPoint, NewtonOptions, StrideMap, find_gaits, fixed_point, spectral_radius};
 use crate::num::Options;
 use crate::progress::Progress;
@@ -61,23 +62,19 @@ impl<'a, W: Walker<N> + Sync, const N: usize> Evaluator<'a, W, N> {
         budget: usize,
         progress: &'a dyn Progress,
     ) -> Result<Self> {
-        let bad = |message: String| AmblerError::BadDesign { message };
         if variables.is_empty() {
-            return Err(bad("nothing to vary: give --vary NAME=LO:HI".into()));
+            return Err(DesignError::NothingToVary.into());
         }
         for (i, v) in variables.iter().enumerate() {
             if variables[..i].iter().any(|u| u.name == v.name) {
-                return Err(bad(format!("the parameter '{}' is varied twice", v.name)));
+                return Err(DesignError::VariedTwice { name: v.name.clone() }.into());
             }
         }
         if objectives.is_empty() || objectives.len() > 2 {
-            return Err(bad(format!(
-                "give one objective, or two for a Pareto front; got {}",
-                objectives.len()
-            )));
+            return Err(DesignError::ObjectiveCount { count: objectives.len() }.into());
         }
         if objectives.len() == 2 && objectives[0] == objectives[1] {
-            return Err(bad(format!("the two objectives are both '{}'", objectives[0].name())));
+            return Err(DesignError::SameObjectives { name: objectives[0].name() }.into());
         }
         let mut quantities = objectives.clone();
         for c in &constraints {

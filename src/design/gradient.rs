@@ -11,6 +11,7 @@
 //! For `max-multiplier`, `m` is the spectral radius of the exact stride Jacobian at `(x, p)`,
 //! so its derivative is the difference of the largest eigenvalue modulus along the tangent.
 
+use super::DesignError;
 use super::Stop;
 use super::evaluate::Evaluator;
 use crate::control::linearise;
@@ -52,9 +53,7 @@ pub fn fixed_point_tangent<W: Walker<N>, const N: usize>(
     lin.b
         .iter()
         .map(|b| {
-            let t = lu.solve(&DVector::from_column_slice(b)).ok_or_else(|| AmblerError::BadDesign {
-                message: "I - J is singular at the gait (a multiplier at 1): the gait has no tangent".into(),
-            })?;
+            let t = lu.solve(&DVector::from_column_slice(b)).ok_or(DesignError::NoTangent)?;
             Ok(std::array::from_fn(|i| t[i]))
         })
         .collect()
@@ -84,8 +83,7 @@ pub fn measure_gradient<W: Walker<N> + Sync, const N: usize>(
         &names,
         steps.iter().copied().fold(f64::INFINITY, f64::min),
     )?;
-    let failed =
-        |why: String| AmblerError::BadDesign { message: format!("the gradient could not be taken: {why}") };
+    let failed = |reason: String| AmblerError::from(DesignError::Gradient { reason });
     let mut grad = vec![vec![0.0; p.len()]; ev.quantities().len()];
     for (j, v) in ev.variables.iter().enumerate() {
         let (up, down) = ((p[j] + steps[j]).min(v.hi), (p[j] - steps[j]).max(v.lo));
@@ -117,22 +115,12 @@ pub fn gradient_search<W: Walker<N> + Sync, const N: usize>(
 ) -> Result<Stop> {
     let objective = &ev.quantities()[0];
     if !objective.smooth() {
-        return Err(AmblerError::BadDesign {
-            message: format!(
-                "'{}' is a Monte Carlo estimate with no derivative; use --method nelder-mead",
-                objective.name()
-            ),
-        });
+        return Err(DesignError::NoDerivative { name: objective.name() }.into());
     }
     let limit = ev.count() + budget;
     let mut e = ev.evaluate(start);
     if !e.feasible {
-        return Err(AmblerError::BadDesign {
-            message: format!(
-                "the start design is infeasible ({}); the gradient method needs a feasible start (or use --method nelder-mead)",
-                e.reason.clone().unwrap_or_default()
-            ),
-        });
+        return Err(DesignError::InfeasibleStart { reason: e.reason.clone().unwrap_or_default() }.into());
     }
     let range: Vec<f64> = ev.variables.iter().map(|v| v.hi - v.lo).collect();
     let sign = objective.sense().sign();

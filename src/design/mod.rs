@@ -14,6 +14,7 @@
 //! ([`gradient_search`], [`fixed_point_tangent`]), and the non-dominated set for two
 //! objectives ([`pareto_search`]).
 
+mod error;
 mod evaluate;
 mod gradient;
 mod nelder_mead;
@@ -21,6 +22,7 @@ mod pareto;
 mod problem;
 mod quantity;
 
+pub use error::DesignError;
 pub use evaluate::{Evaluation, Evaluator, REASON_NO_GAIT};
 pub use gradient::{GradientOptions, fixed_point_tangent, gradient_search, measure_gradient};
 pub use nelder_mead::{SIMPLEX_STEP, nelder_mead, to_box, to_free};

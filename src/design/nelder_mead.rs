@@ -5,6 +5,7 @@
 //! (the transformation of Box 1965, "A new method of constrained optimization", Comput. J.
 //! 8:42-52). Infeasible designs get a barrier cost ([`super::evaluate::INFEASIBLE`]).
 
+use super::DesignError;
 use super::Stop;
 use super::evaluate::Evaluator;
 use super::problem::Variable;
@@ -79,7 +80,7 @@ pub fn nelder_mead<W: Walker<N> + Sync, const N: usize>(
         first_calls: simplex.len(),
         calls: std::sync::atomic::AtomicUsize::new(0),
     };
-    let failed = |e: Error| AmblerError::BadDesign { message: format!("Nelder-Mead failed: {e}") };
+    let failed = |e: Error| AmblerError::from(DesignError::NelderMead { reason: e.to_string() });
     let solver = NelderMead::new(simplex).with_sd_tolerance(COST_TOLERANCE).map_err(failed)?;
     match Executor::new(problem, solver).configure(|s| s.max_iters(u64::MAX)).run() {
         Ok(_) => Ok(Stop::Converged),

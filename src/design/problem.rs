@@ -1,8 +1,9 @@
 //! What a design search varies and what it requires: parameter bounds and constraints on
 //! measures, parsed from `NAME=LO:HI` and `MEASURE>VALUE`.
 
+use super::DesignError;
 use super::quantity::Quantity;
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::walkers::{ParamKind, Walker};
 
 /// A parameter varied over `[lo, hi]`.
@@ -13,19 +14,15 @@ pub struct Variable {
     pub hi: f64,
 }
 
-fn bad(message: String) -> AmblerError {
-    AmblerError::BadDesign { message }
-}
-
 impl Variable {
     /// `NAME=LO:HI`, checked against the parameter's valid range in `walker`.
     pub fn parse<W: Walker<N>, const N: usize>(walker: &W, text: &str) -> Result<Variable> {
         let Some((name, range)) = text.split_once('=') else {
-            return Err(bad(format!("--vary '{text}' is not NAME=LO:HI (for example d=0:0.1)")));
+            return Err(DesignError::VaryNotAssignment { text: text.into() }.into());
         };
         let name = name.trim();
         let Some((lo, hi)) = range.split_once(':') else {
-            return Err(bad(format!("--vary '{text}': '{range}' is not LO:HI (for example 0:0.1)")));
+            return Err(DesignError::VaryNotRange { text: text.into(), range: range.into() }.into());
         };
         let params = walker.params();
         let Some(spec) = params.specs.iter().find(|s| s.name == name) else {
@@ -33,21 +30,15 @@ impl Variable {
             return Err(walker
                 .with_param(name, 0.0)
                 .err()
-                .unwrap_or_else(|| bad(format!("no parameter '{name}'"))));
+                .unwrap_or_else(|| DesignError::NoParameter { name: name.into() }.into()));
         };
         if spec.kind == ParamKind::Integer {
-            return Err(bad(format!(
-                "--vary {name}: {name} is a whole number; the search varies real parameters"
-            )));
+            return Err(DesignError::WholeNumber { name: name.into() }.into());
         }
         let lo = spec.parse(lo)?;
         let hi = spec.parse(hi)?;
         if lo >= hi {
-            return Err(bad(format!(
-                "--vary {text}: the lower bound {} is not below the upper bound {}",
-                crate::io::shortest(lo),
-                crate::io::shortest(hi)
-            )));
+            return Err(DesignError::EmptyRange { text: text.into(), lo, hi }.into());
         }
         Ok(Variable { name: name.into(), lo, hi })
     }
@@ -81,16 +72,14 @@ impl Constraint {
         } else if let Some((n, v)) = text.split_once('<') {
             (n, Relation::Below, v)
         } else {
-            return Err(bad(format!(
-                "--subject-to '{text}' is not MEASURE>VALUE or MEASURE<VALUE (for example knee-margin>0)"
-            )));
+            return Err(DesignError::ConstraintNotRelation { text: text.into() }.into());
         };
         let value = value.trim_start_matches('=').trim();
         let bound: f64 = value
             .parse()
             .ok()
             .filter(|v: &f64| v.is_finite())
-            .ok_or_else(|| bad(format!("--subject-to '{text}': '{value}' is not a finite number")))?;
+            .ok_or_else(|| DesignError::ConstraintBound { text: text.into(), value: value.into() })?;
         Ok(Constraint { quantity: Quantity::parse(name.trim())?, relation, bound })
     }
 

@@ -1,7 +1,8 @@
 //! The measures a design search can optimise or bound, each a function `m(x, p)` of a
 //! start-of-step state `x` and the walker's parameters `p`, taken at the gait `x = x*(p)`.
 
-use crate::error::{AmblerError, Result};
+use super::DesignError;
+use crate::error::Result;
 use crate::gait::{PassageSpec, PassageStats, Roughness, StrideMap, Terrain, check_tiltable, collision_loss};
 use crate::gait::{StrideFailure, fall_cause, first_passage, modes, spectral_radius};
 use crate::hybrid::{Sample, simulate};
@@ -60,10 +61,6 @@ pub enum Quantity {
     Mfpt { sd: f64 },
 }
 
-fn bad(message: String) -> AmblerError {
-    AmblerError::BadDesign { message }
-}
-
 impl Quantity {
     pub fn parse(text: &str) -> Result<Quantity> {
         Ok(match text.trim() {
@@ -73,23 +70,21 @@ impl Quantity {
             "clearance" => Quantity::Clearance,
             "knee-margin" => Quantity::KneeMargin,
             "basin" => {
-                return Err(bad(
-                    "'basin' (basin size) is not offered: one basin map walks thousands of starts, too many for each design of a search; map the found design with `ambler basin`".into(),
-                ));
+                return Err(DesignError::BasinNotOffered.into());
             }
             t if t.starts_with("mfpt:") => {
                 let v = &t[5..];
-                let sd: f64 = v.parse().ok().filter(|s: &f64| s.is_finite()).ok_or_else(|| {
-                    bad(format!("'{t}': '{v}' is not a standard deviation (rad, in (0, 1])"))
-                })?;
+                let sd: f64 = v
+                    .parse()
+                    .ok()
+                    .filter(|s: &f64| s.is_finite())
+                    .ok_or_else(|| DesignError::SpreadNotNumber { text: t.into(), value: v.into() })?;
                 if !(sd > 0.0 && sd <= 1.0) {
-                    return Err(bad(format!(
-                        "'{t}': standard deviation {v} is outside its valid range (0, 1] rad"
-                    )));
+                    return Err(DesignError::SpreadOutOfRange { text: t.into(), value: v.into() }.into());
                 }
                 Quantity::Mfpt { sd }
             }
-            t => return Err(bad(format!("unknown measure '{t}'; the measures are: {QUANTITY_NAMES}"))),
+            t => return Err(DesignError::UnknownMeasure { name: t.into(), known: QUANTITY_NAMES }.into()),
         })
     }
 
@@ -141,14 +136,16 @@ impl Quantity {
     /// Check that `walker` has what the measure needs, naming the walker when it does not.
     pub fn check_available<W: Walker<N>, const N: usize>(&self, walker: &W) -> Result<()> {
         match self {
-            Quantity::KneeMargin if knee_column(walker).is_none() => Err(bad(format!(
-                "{} reports no stance knee torque, so 'knee-margin' does not apply (walker files with knees do)",
-                walker.name()
-            ))),
-            Quantity::Clearance if feet(walker).is_none() => Err(bad(format!(
-                "{} has no swing foot and stance foot to measure 'clearance' between",
-                walker.name()
-            ))),
+            Quantity::KneeMargin if knee_column(walker).is_none() => Err(DesignError::MeasureNotAvailable {
+                model: walker.name().into(),
+                reason: "reports no stance knee torque, so 'knee-margin' does not apply (walker files with knees do)",
+            }
+            .into()),
+            Quantity::Clearance if feet(walker).is_none() => Err(DesignError::MeasureNotAvailable {
+                model: walker.name().into(),
+                reason: "has no swing foot and stance foot to measure 'clearance' between",
+            }
+            .into()),
             Quantity::Mfpt { .. } => check_tiltable(walker),
             _ => Ok(()),
         }

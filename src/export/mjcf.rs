@@ -13,7 +13,8 @@
 //! through the stance contact at the origin with normal `(sin slope, cos slope)`, so the
 //! walker's world positions are MuJoCo's.
 
-use crate::error::{AmblerError, Result};
+use super::ExportError;
+use crate::error::Result;
 use crate::mech::{self, Model, Point};
 use crate::walkers::{MechWalker, Walker};
 use std::fmt::Write as _;
@@ -83,9 +84,7 @@ fn legs(model: &Model) -> Result<[Leg; 2]> {
         }
         out.push(Leg { links });
     }
-    let [a, b]: [Leg; 2] = out.try_into().map_err(|v: Vec<Leg>| AmblerError::Inconsistent {
-        message: format!("the MJCF export needs two legs hanging from the hip; this walker has {}", v.len()),
-    })?;
+    let [a, b]: [Leg; 2] = out.try_into().map_err(|v: Vec<Leg>| ExportError::Legs { legs: v.len() })?;
     Ok([a, b])
 }
 
@@ -94,14 +93,8 @@ fn legs(model: &Model) -> Result<[Leg; 2]> {
 /// MJCF holds the mechanism, not Ambler's controllers.
 pub fn mjcf<const N: usize>(w: &MechWalker<N>, x0: &[f64; N], keyframe: &str) -> Result<MjcfLayout> {
     let m = &w.model;
-    let refuse = |what: &str| {
-        Err(AmblerError::Inconsistent {
-            message: format!(
-                "{} has {what}; the MJCF export writes passive walkers (straight or kneed legs, point or arc feet, no torso)",
-                w.name()
-            ),
-        })
-    };
+    let refuse =
+        |actuator: &'static str| Err(ExportError::Actuated { model: w.name().into(), actuator }.into());
     if m.torso.is_some() {
         return refuse("a torso held by a PD torque");
     }

@@ -118,7 +118,7 @@ pub fn with_step(o: Outcome, step: usize) -> Outcome {
         Outcome::Fell { guard, time, .. } => Outcome::Fell { guard, step, time },
         Outcome::NoHeelStrike { time_limit, .. } => Outcome::NoHeelStrike { step, time_limit },
         Outcome::NonFinite { time, .. } => Outcome::NonFinite { step, time },
-        Outcome::IntegratorFailed { message, .. } => Outcome::IntegratorFailed { step, message },
+        Outcome::IntegratorFailed { error, .. } => Outcome::IntegratorFailed { step, error },
         Outcome::Completed { .. } => Outcome::Completed { steps: step },
     }
 }

@@ -13,9 +13,10 @@
 //! the run stops after the first batch whose interval is tight enough, so the answer does not
 //! depend on the number of threads.
 
+use super::TerrainError;
 use super::rough_stride::{RoughStride, fall_cause};
 use super::terrain::Terrain;
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::num::Options;
 use crate::walkers::Walker;
 use rayon::prelude::*;
@@ -112,19 +113,19 @@ impl PassageStats {
 
 impl<const N: usize> PassageSpec<N> {
     pub fn validate(&self) -> Result<()> {
-        let bad = |message: String| Err(AmblerError::BadTerrain { message });
+        let bad = |what, value, range| Err(TerrainError::OutOfRange { what, value, unit: "", range }.into());
         self.terrain.roughness.validate()?;
         if !(1..=100_000_000).contains(&self.max_steps) {
-            return bad(format!("most steps {} is outside its valid range [1, 100000000]", self.max_steps));
+            return bad("most steps", self.max_steps as f64, "[1, 100000000]");
         }
         if !(1..=100_000_000).contains(&self.walkers) {
-            return bad(format!("walker count {} is outside its valid range [1, 100000000]", self.walkers));
+            return bad("walker count", self.walkers as f64, "[1, 100000000]");
         }
         if self.batch == 0 {
-            return bad("the batch size must be at least 1".into());
+            return bad("batch size", 0.0, "[1, inf)");
         }
         if !(self.rel_tol.is_finite() && (0.0..1.0).contains(&self.rel_tol)) {
-            return bad(format!("relative tolerance {} is outside its valid range [0, 1)", self.rel_tol));
+            return bad("relative tolerance", self.rel_tol, "[0, 1)");
         }
         Ok(())
     }

@@ -8,6 +8,7 @@
 //! continuation's corrector): the bordered system of the fixed-slope solve with the held
 //! variable's column given to the parameter.
 
+use super::FixedStrideError;
 use super::gaits::{Gait, gait_from_fixed_point, seeds_with_attractors};
 use super::newton::{FixedPoint, NewtonOptions};
 use super::stride::{Stride, StrideMap};
@@ -45,38 +46,32 @@ impl FixedStride {
     /// the valid choices.
     pub fn parse<W: Walker<N>, const N: usize>(walker: &W, fix: &str, param: &str) -> Result<Self> {
         let names = walker.state_names();
-        let bad = |message: String| AmblerError::Inconsistent { message };
         let Some((name, value)) = fix.split_once('=') else {
-            return Err(bad(format!(
-                "--fix '{fix}' is not NAME=VALUE (a state variable: {})",
-                names.join(", ")
-            )));
+            return Err(FixedStrideError::NotAssignment { text: fix.into(), names: names.join(", ") }.into());
         };
         let Some(variable) = names.iter().position(|n| *n == name.trim()) else {
-            return Err(bad(format!(
-                "--fix: model '{}' has no state variable '{}'; its state variables are: {}",
-                walker.name(),
-                name.trim(),
-                names.join(", ")
-            )));
+            return Err(FixedStrideError::UnknownVariable {
+                model: walker.name().into(),
+                name: name.trim().into(),
+                names: names.join(", "),
+            }
+            .into());
         };
-        let value: f64 = value
-            .trim()
-            .parse()
-            .map_err(|_| bad(format!("--fix {}: '{}' is not a number", name.trim(), value.trim())))?;
+        let value: f64 = value.trim().parse().map_err(|_| FixedStrideError::NotNumber {
+            name: name.trim().into(),
+            value: value.trim().into(),
+        })?;
         if !value.is_finite() || value == 0.0 {
-            return Err(bad(format!(
-                "--fix {}={value}: the held value must be finite and non-zero (a gait of zero stride does not walk)",
-                name.trim()
-            )));
+            return Err(FixedStrideError::ZeroStride { name: name.trim().into(), value }.into());
         }
         if !walker.params().specs.iter().any(|s| s.name == param) {
             let valid: Vec<&str> = walker.params().specs.iter().map(|s| s.name).collect();
-            return Err(bad(format!(
-                "--solve: model '{}' has no parameter '{param}'; its parameters are: {}",
-                walker.name(),
-                valid.join(", ")
-            )));
+            return Err(FixedStrideError::UnknownParameter {
+                model: walker.name().into(),
+                param: param.into(),
+                valid: valid.join(", "),
+            }
+            .into());
         }
         Ok(FixedStride { variable, value, param: param.to_string() })
     }

@@ -6,6 +6,7 @@
 //! fold is estimated from the gap between them, which near a fold closes as
 //! `gap^2 ~ (v_fold - v)`.
 
+use super::FixedStrideError;
 use super::eigen::modes;
 use super::fixed_stride::{FixedStride, find_fixed_stride_gaits, fixed_stride_point};
 use super::newton::NewtonOptions;
@@ -92,19 +93,12 @@ pub fn sweep_fixed_stride<W: Walker<N>, const N: usize>(
     opts: &FixedStrideSweepOptions,
 ) -> Result<FixedStrideSweep<N>> {
     if opts.param == spec.param {
-        return Err(AmblerError::Inconsistent {
-            message: format!("--param {} is the parameter solved for: sweep another one", opts.param),
-        });
+        return Err(FixedStrideError::SweepOfSolved { param: opts.param.clone() }.into());
     }
     if !(opts.step > 0.0 && opts.min_step > 0.0 && opts.from.is_finite() && opts.to.is_finite())
         || opts.from == opts.to
     {
-        return Err(AmblerError::Inconsistent {
-            message: format!(
-                "the range {} to {} of '{}' is empty: give two different values",
-                opts.from, opts.to, opts.param
-            ),
-        });
+        return Err(AmblerError::EmptyRange { param: opts.param.clone(), from: opts.from, to: opts.to });
     }
     walker.with_param(&opts.param, opts.to)?;
     let w0 = walker.with_param(&opts.param, opts.from)?;

@@ -20,11 +20,12 @@
 //! outcome changes is found by bisection, and the bins are recut there, so a cell's fall
 //! probability is the distribution's mass beyond that slope change, however small.
 
+use super::TerrainError;
 use super::basin::Axis;
 use super::rough_stride::{RoughStride, fall_cause};
 use super::stride::StrideFailure;
 use super::terrain::{Nodes, Roughness};
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::num::Options;
 use crate::walkers::Walker;
 use serde::{Deserialize, Serialize};
@@ -51,15 +52,15 @@ pub struct ChainSpec<const N: usize> {
 /// (`samples`), how many standard deviations they span, and the bisections of the fall
 /// boundary.
 pub(crate) fn validate_terrain_rows(samples: usize, span: f64, bisections: usize) -> Result<()> {
-    let bad = |message: String| Err(AmblerError::BadTerrain { message });
+    let bad = |what, value, unit, range| Err(TerrainError::OutOfRange { what, value, unit, range }.into());
     if !(1..=10_000).contains(&samples) {
-        return bad(format!("terrain samples {samples} is outside its valid range [1, 10000]"));
+        return bad("terrain samples", samples as f64, "", "[1, 10000]");
     }
     if !(span.is_finite() && (0.5..=10.0).contains(&span)) {
-        return bad(format!("span {span} standard deviations is outside its valid range [0.5, 10]"));
+        return bad("span", span, " standard deviations", "[0.5, 10]");
     }
     if bisections > 60 {
-        return bad(format!("bisections {bisections} is outside its valid range [0, 60]"));
+        return bad("bisections", bisections as f64, "", "[0, 60]");
     }
     Ok(())
 }
@@ -109,7 +110,7 @@ impl<const N: usize> ChainSpec<N> {
         self.roughness.validate()?;
         validate_terrain_rows(self.samples, self.span, self.bisections)?;
         if self.len() > u32::MAX as usize {
-            return Err(AmblerError::BadTerrain { message: "too many grid points".into() });
+            return Err(TerrainError::TooManyPoints { points: self.len(), max: u32::MAX as usize }.into());
         }
         Ok(())
     }

@@ -12,6 +12,7 @@ mod corrector;
 mod eigen;
 mod first_passage;
 mod fixed_stride;
+mod fixed_stride_error;
 mod fixed_stride_sweep;
 mod gaits;
 mod kd_tree;
@@ -25,6 +26,7 @@ mod scaling;
 mod stability_map;
 mod stride;
 pub mod terrain;
+mod terrain_error;
 
 pub use ballistic::{
     ANGLE_TOLERANCE as BALLISTIC_TOLERANCE, BallisticCell, BallisticStep, ballistic_grid, linear_start_rates,
@@ -54,6 +56,7 @@ pub use first_passage::{Passage, PassageSpec, PassageStats, first_passage, histo
 pub use fixed_stride::{
     FixedStride, FixedStrideGait, FixedStrideSearch, find_fixed_stride_gaits, fixed_stride_point,
 };
+pub use fixed_stride_error::FixedStrideError;
 pub use fixed_stride_sweep::{
     FixedStrideBranch, FixedStridePoint, FixedStrideSweep, FixedStrideSweepOptions, sweep_fixed_stride,
 };
@@ -73,3 +76,4 @@ pub use scaling::{PowerLaw, fit_power_law};
 pub use stability_map::{StabilityCell, StabilityMap, stability_map};
 pub use stride::{Stride, StrideFailure, StrideMap};
 pub use terrain::{Nodes, Roughness, Terrain};
+pub use terrain_error::TerrainError;

@@ -24,11 +24,12 @@
 //! The sampling walks draw their terrain by the counter-based stream of [`Terrain`] and run
 //! in fixed batches, so the mesh, like the rows, is the same on any number of threads.
 
+use super::TerrainError;
 use super::kd_tree::KdTree;
 use super::markov::{NodeWalkers, Row, row_over_terrain};
 use super::rough_stride::RoughStride;
 use super::terrain::{Roughness, Terrain};
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::num::Options;
 use crate::walkers::Walker;
 use rayon::prelude::*;
@@ -59,17 +60,19 @@ pub struct ReachableSpec<const N: usize> {
 
 impl<const N: usize> ReachableSpec<N> {
     pub fn validate(&self) -> Result<()> {
-        let bad = |message: String| Err(AmblerError::BadTerrain { message });
+        let bad = |what, value: usize, range| {
+            Err(TerrainError::OutOfRange { what, value: value as f64, unit: "", range }.into())
+        };
         self.roughness.validate()?;
         if !(2..=200_000).contains(&self.points) {
-            return bad(format!("mesh points {} is outside its valid range [2, 200000]", self.points));
+            return bad("mesh points", self.points, "[2, 200000]");
         }
         if !(1..=1000).contains(&self.oversample) {
-            return bad(format!("oversampling {} is outside its valid range [1, 1000]", self.oversample));
+            return bad("oversampling", self.oversample, "[1, 1000]");
         }
         super::markov::validate_terrain_rows(self.samples, self.span, self.bisections)?;
         if self.gait.iter().any(|v| !v.is_finite()) {
-            return bad("the gait's state is not finite".into());
+            return Err(TerrainError::GaitNotFinite { state: format!("{:?}", self.gait) }.into());
         }
         Ok(())
     }
@@ -145,12 +148,7 @@ pub fn reachable_states<W: Walker<N>, const N: usize>(
         first += batch;
         walks.into_iter().for_each(|w| states.extend(w));
         if states.is_empty() && first >= 16 * batch {
-            return Err(AmblerError::BadTerrain {
-                message: format!(
-                    "{} walkers from the gait all fell in their first step: no reachable states to mesh",
-                    first
-                ),
-            });
+            return Err(TerrainError::NoReachableStates { walkers: first }.into());
         }
     }
     states.truncate(count);

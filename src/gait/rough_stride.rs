@@ -11,8 +11,9 @@
 //! ramp; a round foot that crosses the kink between two ramps sees the new ramp only at the
 //! next step.
 
+use super::TerrainError;
 use super::stride::{StrideFailure, StrideMap};
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::hybrid::Outcome;
 use crate::num::Options;
 use crate::walkers::Walker;
@@ -25,12 +26,7 @@ pub fn check_tiltable<W: Walker<N>, const N: usize>(w: &W) -> Result<()> {
     if w.params().specs.iter().any(|s| s.name == SLOPE) {
         Ok(())
     } else {
-        Err(AmblerError::BadTerrain {
-            message: format!(
-                "{} has no '{SLOPE}' parameter, so its ground cannot be turned from step to step",
-                w.name()
-            ),
-        })
+        Err(TerrainError::NotTiltable { model: w.name().into(), param: SLOPE }.into())
     }
 }
 
@@ -90,7 +86,7 @@ pub fn fall_cause(f: &StrideFailure) -> String {
         Outcome::Fell { guard, .. } => guard.clone(),
         Outcome::NoHeelStrike { .. } => "no heel strike within the step's time limit".into(),
         Outcome::NonFinite { .. } => "state became non-finite".into(),
-        Outcome::IntegratorFailed { message, .. } => format!("integrator failed: {message}"),
+        Outcome::IntegratorFailed { error, .. } => format!("integrator failed: {error}"),
         Outcome::Completed { .. } => "completed".into(),
     }
 }

@@ -139,9 +139,7 @@ impl<'a, W: Walker<N>, const N: usize> StrideMap<'a, W, N> {
             }
             StepEnd::TimeLimit { .. } => Err(StrideFailure(Outcome::NoHeelStrike { step: 0, time_limit })),
             StepEnd::NonFinite { time } => Err(StrideFailure(Outcome::NonFinite { step: 0, time })),
-            StepEnd::Integrator(e) => {
-                Err(StrideFailure(Outcome::IntegratorFailed { step: 0, message: e.to_string() }))
-            }
+            StepEnd::Integrator(e) => Err(StrideFailure(Outcome::IntegratorFailed { step: 0, error: e })),
         }
     }
 

@@ -8,7 +8,8 @@
 //! run first. The Markov-chain method does not draw at all: it integrates over the
 //! distribution with [`Nodes`].
 
-use crate::error::{AmblerError, Result};
+use super::TerrainError;
+use crate::error::Result;
 use std::sync::Arc;
 
 /// How the per-step slope change \[rad\] is distributed.
@@ -114,15 +115,16 @@ pub fn normal_quantile(p: f64) -> f64 {
 impl Roughness {
     /// Check the parameters: a finite, non-negative spread; at least one finite sample.
     pub fn validate(&self) -> Result<()> {
-        let bad = |message: String| Err(AmblerError::BadTerrain { message });
+        let bad =
+            |what, value| Err(TerrainError::OutOfRange { what, value, unit: " rad", range: "[0, 1]" }.into());
         match self {
             Roughness::Normal { sd } if !(sd.is_finite() && *sd >= 0.0 && *sd <= 1.0) => {
-                bad(format!("standard deviation {sd} rad is outside its valid range [0, 1]"))
+                bad("standard deviation", *sd)
             }
             Roughness::Uniform { half_width: h } if !(h.is_finite() && *h >= 0.0 && *h <= 1.0) => {
-                bad(format!("half-width {h} rad is outside its valid range [0, 1]"))
+                bad("half-width", *h)
             }
-            Roughness::Samples(v) if v.is_empty() => bad("the terrain file has no samples".into()),
+            Roughness::Samples(v) if v.is_empty() => Err(TerrainError::NoSamples.into()),
             _ => Ok(()),
         }
     }
@@ -202,12 +204,7 @@ impl Roughness {
             match line.parse::<f64>() {
                 Ok(v) if v.is_finite() && v.abs() < 1.0 => out.push(v),
                 _ => {
-                    return Err(AmblerError::BadTerrain {
-                        message: format!(
-                            "line {}: '{line}' is not a slope change in (-1, 1) rad (one number a line)",
-                            i + 1
-                        ),
-                    });
+                    return Err(TerrainError::BadSample { line: i + 1, text: line.into() }.into());
                 }
             }
         }

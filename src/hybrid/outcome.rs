@@ -1,5 +1,6 @@
 //! How a run ended. A fall is a result, not an error.
 
+use crate::num::NumError;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -15,8 +16,8 @@ pub enum Outcome {
     NoHeelStrike { step: usize, time_limit: f64 },
     /// The state stopped being finite.
     NonFinite { step: usize, time: f64 },
-    /// The integrator gave up (step size underflow, too many steps).
-    IntegratorFailed { step: usize, message: String },
+    /// The integrator gave up (step size underflow, too many steps), with its reason.
+    IntegratorFailed { step: usize, error: NumError },
 }
 
 impl Outcome {
@@ -39,8 +40,8 @@ impl fmt::Display for Outcome {
             Outcome::NonFinite { step, time } => {
                 write!(f, "state became non-finite in step {step} at t = {time:.6}")
             }
-            Outcome::IntegratorFailed { step, message } => {
-                write!(f, "integrator failed in step {step}: {message}")
+            Outcome::IntegratorFailed { step, error } => {
+                write!(f, "integrator failed in step {step}: {error}")
             }
         }
     }

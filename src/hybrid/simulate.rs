@@ -103,7 +103,7 @@ pub fn simulate_streaming<M: HybridModel<N>, const N: usize>(
             }
             StepEnd::TimeLimit { .. } => Outcome::NoHeelStrike { step: index, time_limit },
             StepEnd::NonFinite { time } => Outcome::NonFinite { step: index, time },
-            StepEnd::Integrator(e) => Outcome::IntegratorFailed { step: index, message: e.to_string() },
+            StepEnd::Integrator(e) => Outcome::IntegratorFailed { step: index, error: e },
         };
         on_step(index, None, &res.samples);
         return (outcome, x);

@@ -1,7 +1,8 @@
 //! Failures of an integration.
 
 /// Why an integration stopped.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum NumError {
     /// The step size fell below what the floating-point resolution of t allows
     /// (HNW I, dopri5.f: 0.1 |h| <= |t| * uround), or too many rejections in a row.

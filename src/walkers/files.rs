@@ -99,9 +99,11 @@ pub fn build_file(file: Arc<WalkerFile>, assignments: &[String]) -> Result<AnyWa
         4 => AnyWalker::Mech4(MechWalker::new(file, params).map_err(user)?),
         6 => AnyWalker::Mech6(MechWalker::new(file, params).map_err(user)?),
         8 => AnyWalker::Mech8(MechWalker::new(file, params).map_err(user)?),
-        d => {
-            return Err(AmblerError::Inconsistent {
-                message: format!("{}: a {d}-dimensional state is not supported", file.origin),
+        dim => {
+            return Err(AmblerError::UnsupportedStateSize {
+                origin: file.origin.clone(),
+                dim,
+                supported: "4, 6 or 8",
             });
         }
     })
@@ -114,12 +116,7 @@ fn blame_assignments(e: AmblerError, assignments: &[String]) -> AmblerError {
     match e {
         AmblerError::WalkerFile { file, line, field, message } if !assignments.is_empty() => {
             let set: Vec<String> = assignments.iter().map(|a| format!("--set {a}")).collect();
-            AmblerError::Inconsistent {
-                message: format!(
-                    "{} makes {field} (computed at {file}:{line}) invalid: it {message}",
-                    set.join(" ")
-                ),
-            }
+            AmblerError::AssignmentInvalidates { assignments: set.join(" "), field, file, line, message }
         }
         other => other,
     }

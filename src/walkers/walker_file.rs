@@ -560,13 +560,7 @@ impl WalkerFile {
             + spec.segments.iter().map(|s| s.mass).sum::<f64>()
             + spec.torso.as_ref().map_or(0.0, |t| t.mass);
         if total <= 0.0 {
-            return Err(AmblerError::Inconsistent {
-                message: format!(
-                    "{}: the walker's total mass is {}, must be > 0",
-                    self.origin,
-                    shortest(total)
-                ),
-            });
+            return Err(AmblerError::Massless { origin: self.origin.clone(), total });
         }
         let v = d.validity.as_ref();
         let validity = Validity {

@@ -38,7 +38,7 @@ mod tree;
 
 use super::params::{ParamSpec, Params};
 use super::walker::{Joint, SCALED, Units, Walker, walker_from_params};
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::hybrid::{Guard, GuardEffect, HybridModel};
 use crate::mech::multibody::{Data, Model, energy, forward_kinematics};
 use crate::num::Direction;
@@ -139,10 +139,8 @@ impl McGeer3d {
             r_gyr_z: params.get("r_gyr_z"),
             slope: params.get("slope"),
         };
-        let tree_error =
-            |e: crate::mech::multibody::TreeError| AmblerError::Inconsistent { message: e.to_string() };
-        let stance_tree = build_tree(&geometry, false).map_err(tree_error)?;
-        let impact_tree = build_tree(&geometry, true).map_err(tree_error)?;
+        let stance_tree = build_tree(&geometry, false)?;
+        let impact_tree = build_tree(&geometry, true)?;
         let dynamics = StanceDynamics::new(&geometry);
         Ok(McGeer3d { params, geometry, stance_tree, impact_tree, dynamics })
     }
