@@ -1,8 +1,8 @@
 //! Speed of spring-mass running: one apex-to-apex stride at tolerance 1e-10 (goal 5 us), the
-//! stride with its exact Jacobian, one fixed point, and a 40 x 40 stability map over the
-//! angle of attack and the leg stiffness (the 200 x 200 map of the goal, 2 s, takes 25 times
-//! as long: `time ambler stability slip-run --x alpha:60deg:75deg --y k:10000:40000 --grid
-//! 200x200`).
+//! stride with its exact Jacobian, one fixed point, and the stability map over the angle of
+//! attack and the leg stiffness on 40 x 40 cells and on the 200 x 200 of the goal (2 s; the
+//! same map as `time ambler stability slip-run --x alpha:60deg:75deg --y k:10000:40000 --grid
+//! 200x200`). `cargo bench --bench slip -- 200` runs the large map alone.
 
 use ambler::gait::{GridAxis, NewtonOptions, StrideMap, fixed_point, stability_map};
 use ambler::num::Options;
@@ -39,13 +39,19 @@ fn stride(c: &mut Criterion) {
 fn stability(c: &mut Criterion) {
     let w = runner();
     let opts = Options { rtol: 1e-10, atol: 1e-10, ..Options::default() };
-    let alpha = GridAxis { param: "alpha".into(), lo: 60f64.to_radians(), hi: 75f64.to_radians(), cells: 40 };
-    let k = GridAxis { param: "k".into(), lo: 10000.0, hi: 40000.0, cells: 40 };
+    let axes = |cells: usize| {
+        let alpha = GridAxis { param: "alpha".into(), lo: 60f64.to_radians(), hi: 75f64.to_radians(), cells };
+        let k = GridAxis { param: "k".into(), lo: 10000.0, hi: 40000.0, cells };
+        (alpha, k)
+    };
     let mut g = c.benchmark_group("slip-run stability map");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
-    g.bench_function("40 x 40, alpha 60-75 deg x k 10-40 kN/m", |b| {
-        b.iter(|| stability_map(&w, black_box(&alpha), &k, opts).unwrap())
-    });
+    for cells in [40, 200] {
+        let (alpha, k) = axes(cells);
+        g.bench_function(format!("{cells} x {cells}, alpha 60-75 deg x k 10-40 kN/m"), |b| {
+            b.iter(|| stability_map(&w, black_box(&alpha), &k, opts).unwrap())
+        });
+    }
     g.finish();
 }
 

@@ -273,8 +273,10 @@ fn stability_map_is_the_same_on_any_number_of_threads() {
 }
 
 /// Newton's method on `P(x) = x` written out in full, as a reference for the stability map's
-/// search: every backtracking trial with its Jacobian, every iteration run, with the update,
-/// damping and acceptance rule of `gait::fixed_point` and `max_iters = 10`.
+/// search: every backtracking trial with its Jacobian, every iteration run (its last stride
+/// with its Jacobian too), with the update, damping and acceptance rule of
+/// `gait::fixed_point` and `max_iters = 10`. `gait::fixed_point` judges a trial on its stride
+/// alone and integrates the Jacobian only where the next iteration needs it.
 fn reference_fixed_point(map: &mut StrideMap<'_, SlipRunner, 5>, x0: &[f64; 5]) -> Option<([f64; 5], f64)> {
     use ambler::gait::{modes, spectral_radius};
     use nalgebra::{DMatrix, DVector};
@@ -317,14 +319,16 @@ fn reference_fixed_point(map: &mut StrideMap<'_, SlipRunner, 5>, x0: &[f64; 5]) 
 
 #[test]
 fn stability_map_is_that_of_newtons_method_in_full() {
-    // Over the map of the README (60-75 deg, 10-40 kN/m) on a coarse grid: cells with two
+    // Over the map of the README (60-75 deg, 10-40 kN/m) on 40 x 40 cells: cells with two
     // gaits, with one and with none. Each row walks along alpha from the walker's guesses,
-    // then from the gaits of the cell before, as `stability_map` does.
+    // then from the gaits of the cell before, as `stability_map` does. The gaits must be
+    // the same to the bit: the same states and the same spectral radii.
     let w = runner(&[]);
-    let alpha = GridAxis { param: "alpha".into(), lo: 60f64.to_radians(), hi: 75f64.to_radians(), cells: 12 };
-    let k = GridAxis { param: "k".into(), lo: 10000.0, hi: 40000.0, cells: 12 };
+    let n = 40;
+    let alpha = GridAxis { param: "alpha".into(), lo: 60f64.to_radians(), hi: 75f64.to_radians(), cells: n };
+    let k = GridAxis { param: "k".into(), lo: 10000.0, hi: 40000.0, cells: n };
     let map = stability_map(&w, &alpha, &k, Options::default()).unwrap();
-    let mut empty = 0;
+    let (mut empty, mut two, mut stable) = (0, 0, 0);
     for j in 0..k.cells {
         let mut before: Vec<[f64; 5]> = Vec::new();
         for i in 0..alpha.cells {
@@ -341,8 +345,43 @@ fn stability_map_is_that_of_newtons_method_in_full() {
             let cell = &map.cells[j * alpha.cells + i];
             assert_eq!(cell.gaits, gaits, "cell ({i}, {j})");
             empty += usize::from(gaits.is_empty());
+            two += usize::from(gaits.len() == 2);
+            stable += usize::from(gaits.iter().any(|g| g.1 < 1.0));
             before = gaits.iter().map(|g| g.0).collect();
         }
     }
-    assert!(empty > 20 && empty < 100, "{empty} cells without a gait");
+    // about half the cells have no gait (the 200 x 200 map: 20,587 of 40,000)
+    assert!(empty > n * n / 4 && empty < 3 * n * n / 4, "{empty} cells without a gait");
+    assert!(two > 50 && stable > 100, "{two} cells with two gaits, {stable} with a stable one");
+}
+
+/// The premise of judging Newton's trials without their Jacobian: a stride's state is that
+/// with the sensitivities riding along to round-off (the integrators control the error on the
+/// state alone, so both take the same steps), and so is whether it falls.
+#[test]
+fn stride_is_the_same_with_and_without_its_jacobian() {
+    let w = runner(&[]);
+    let mut checked = 0;
+    for (alpha, k) in [(60.0, 10000.0), (64.0, 15000.0), (68.0, 20000.0), (72.0, 30000.0), (75.0, 40000.0)] {
+        let wc = w.with_param("alpha", f64::to_radians(alpha)).unwrap().with_param("k", k).unwrap();
+        let mut sm = StrideMap::new(&wc, Options::default());
+        for seed in wc.gait_seeds() {
+            // the guesses, and states off the energy surface as Newton's trials are
+            for (dy, dvx, dvy) in [(0.0, 0.0, 0.0), (0.01, -0.05, 0.1), (-0.02, 0.1, -0.3), (0.1, 0.5, 1.0)] {
+                let x = [seed[0], seed[1] + dy, seed[2] + dvx, seed[3] + dvy, seed[4]];
+                match (sm.stride(&x), sm.stride_with_jacobian(&x)) {
+                    (Ok(a), Ok(b)) => {
+                        let gap = (0..5).map(|i| (a.next[i] - b.next[i]).abs()).fold(0.0, f64::max);
+                        assert!(gap < 1e-13 && (a.period - b.period).abs() < 1e-13, "{x:?}: {gap:e}");
+                        checked += 1;
+                    }
+                    (Err(a), Err(b)) => {
+                        assert_eq!(std::mem::discriminant(&a.0), std::mem::discriminant(&b.0), "{x:?}")
+                    }
+                    (a, b) => panic!("{x:?}: {a:?} without the Jacobian, {b:?} with it"),
+                }
+            }
+        }
+    }
+    assert!(checked > 40, "{checked} strides");
 }

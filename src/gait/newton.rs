@@ -46,6 +46,8 @@ pub fn fixed_point<W: Walker<N>, const N: usize>(
     let failed = |e: super::stride::StrideFailure| AmblerError::StrideFailed { reason: e.to_string() };
     let mut s = map.stride_with_jacobian(&x).map_err(failed)?;
     let mut r = residual(&x, &s.next);
+    // whether the last iteration accepted its first trial (the first iteration hopes so)
+    let mut first_taken = true;
     for it in 0..opts.max_iters {
         let jac = s.jacobian.expect("asked for the Jacobian");
         if r < opts.tol {
@@ -58,16 +60,39 @@ pub fn fixed_point<W: Walker<N>, const N: usize>(
         };
         let norm = dx.amax();
         let mut lambda = if norm > opts.max_step { opts.max_step / norm } else { 1.0 };
-        // Backtrack until the stride succeeds and the residual does not grow much.
+        // Backtrack until the stride succeeds and the residual does not grow much. The first
+        // trial carries its Jacobian when the iteration before accepted its first (Newton's
+        // full step, as near a fixed point); the other trials are judged on their strides
+        // alone (the integrators control the error on the state only, so the state of a
+        // stride is that with the sensitivities to round-off), and the one accepted is run
+        // again for its Jacobian, which the last iteration needs only if it converged.
+        let last = it + 1 == opts.max_iters;
         let mut accepted = None;
-        for _ in 0..12 {
+        for trial_no in 0..12 {
             let trial: [f64; N] = std::array::from_fn(|i| x[i] + lambda * dx[i]);
-            match map.stride_with_jacobian(&trial) {
+            let with_jacobian = trial_no == 0 && first_taken && !last;
+            let st = if with_jacobian { map.stride_with_jacobian(&trial) } else { map.stride(&trial) };
+            match st {
                 Ok(st) => {
                     let rt = residual(&trial, &st.next);
                     if rt.is_finite() && (rt < r || lambda < 1e-3 || rt < 10.0 * opts.tol) {
-                        accepted = Some((trial, st, rt));
-                        break;
+                        if with_jacobian {
+                            accepted = Some((trial, st, rt, trial_no));
+                            break;
+                        }
+                        // not converged beyond doubt: the last iteration ends here
+                        if last && rt >= 2.0 * opts.tol {
+                            return Err(AmblerError::FixedPointNotConverged { iters: it + 1, residual: rt });
+                        }
+                        match map.stride_with_jacobian(&trial) {
+                            Ok(sj) => {
+                                let rj = residual(&trial, &sj.next);
+                                accepted = Some((trial, sj, rj, trial_no));
+                                break;
+                            }
+                            Err(e) if e.is_budget() => return Err(failed(e)),
+                            Err(_) => {}
+                        }
                     }
                 }
                 // out of budget: shorter Newton steps would spend it again
@@ -76,9 +101,10 @@ pub fn fixed_point<W: Walker<N>, const N: usize>(
             }
             lambda *= 0.5;
         }
-        let Some((xn, sn, rn)) = accepted else {
+        let Some((xn, sn, rn, trial_no)) = accepted else {
             return Err(AmblerError::FixedPointNotConverged { iters: it + 1, residual: r });
         };
+        first_taken = trial_no == 0;
         x = xn;
         s = sn;
         r = rn;
