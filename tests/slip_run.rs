@@ -357,7 +357,8 @@ fn stability_map_is_that_of_newtons_method_in_full() {
 
 /// The premise of judging Newton's trials without their Jacobian: a stride's state is that
 /// with the sensitivities riding along to round-off (the integrators control the error on the
-/// state alone, so both take the same steps), and so is whether it falls.
+/// state alone, so both take the same steps; the dual numbers' division rounds differently),
+/// far below Newton's tolerance of 1e-11, and so is whether it falls.
 #[test]
 fn stride_is_the_same_with_and_without_its_jacobian() {
     let w = runner(&[]);
@@ -372,7 +373,7 @@ fn stride_is_the_same_with_and_without_its_jacobian() {
                 match (sm.stride(&x), sm.stride_with_jacobian(&x)) {
                     (Ok(a), Ok(b)) => {
                         let gap = (0..5).map(|i| (a.next[i] - b.next[i]).abs()).fold(0.0, f64::max);
-                        assert!(gap < 1e-13 && (a.period - b.period).abs() < 1e-13, "{x:?}: {gap:e}");
+                        assert!(gap < 1e-12 && (a.period - b.period).abs() < 1e-12, "{x:?}: {gap:e}");
                         checked += 1;
                     }
                     (Err(a), Err(b)) => {
