@@ -1,6 +1,8 @@
 //! Checks that stepping, dense output and event location do not allocate.
 
-use ambler::num::{Direction, Integrator, Method, OdeSystem, Options, locate_event};
+use ambler::num::{
+    Direction, Integrator, Method, OdeSystem, Options, Rosenbrock, RosenbrockOptions, StiffSystem, locate_event,
+};
 #[path = "support/counting_alloc.rs"]
 mod counting_alloc;
 
@@ -52,5 +54,27 @@ fn stepping_dense_and_events_do_not_allocate() {
             assert_eq!(allocs(), before, "{method} dim {}: allocation while stepping", 2 * n);
             assert!(events > 0);
         }
+    }
+}
+
+impl StiffSystem for Chain {}
+
+#[test]
+fn rosenbrock_stepping_does_not_allocate() {
+    for n in [1, 20] {
+        let sys = Chain(n);
+        let mut x0 = vec![0.0; 2 * n];
+        x0[0] = 1.0;
+        let mut r = Rosenbrock::new(RosenbrockOptions { rtol: 1e-8, atol: 1e-8, h_max: f64::INFINITY }, sys.dim());
+        r.reset(0.0, &x0);
+        let before = allocs();
+        while r.t() < 20.0 {
+            r.step(&sys, 20.0).unwrap();
+        }
+        let x = [0.5; 40];
+        r.restart(0.0, &x[..2 * n]);
+        r.step(&sys, 1.0).unwrap();
+        assert_eq!(allocs(), before, "dim {}: allocation while stepping", 2 * n);
+        assert!(r.jacobians() >= 1);
     }
 }

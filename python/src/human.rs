@@ -152,6 +152,7 @@ pub fn human_simulate<'py>(
         },
     )?;
     d.set_item("tolerance", sim.settings.tol)?;
+    d.set_item("integrator", sim.settings.stepper.label())?;
     d.set_item("stopped", sim.stopped.clone())?;
     let departure = match &sim.departure {
         Some(dep) => {

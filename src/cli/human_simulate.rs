@@ -37,7 +37,8 @@ pub struct HumanSimulateArgs {
     /// Which gait cycle of the trial (0 the first), right foot strike to right foot strike.
     #[arg(long, default_value_t = 1)]
     pub stride: usize,
-    /// Tolerance (relative and absolute) of dop853, in [1e-14, 1e-2].
+    /// Tolerance (relative and absolute) of the integrator (ROS34PW2 with tracking, dop853
+    /// without), in [1e-14, 1e-2].
     #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     pub tol: f64,
     /// Write every frame (coordinates simulated and measured, moments, ground forces) here (CSV).
@@ -149,7 +150,8 @@ fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> Vec<S
     ));
     out.push(format!("tracking: {}", tracking_line(&s.tracking)));
     out.push(format!(
-        "dop853 at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
+        "{} at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
+        s.stepper.label(),
         ambler::io::shortest(s.tol),
         sim.stats.accepted,
         sim.stats.rejected,
@@ -212,6 +214,7 @@ fn json(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> serde_js
         "tracking": sim.settings.tracking.label(),
         "moments": match sim.settings.moments { Moments::Plates => "plates", Moments::Kinematic => "kinematic" },
         "tolerance": sim.settings.tol,
+        "integrator": sim.settings.stepper.label(),
         "frames": sim.samples.len(),
         "stopped": sim.stopped,
         "departure": sim.departure.as_ref().map(|d| serde_json::json!({

@@ -21,9 +21,11 @@
 
 use crate::human::body::{HumanBody, NineSegmentTree};
 use crate::human::error::Result;
+use crate::human::error::HumanError;
 use crate::mech::multibody::{
-    Constraint, Data, cholesky_solve, constrained_dynamics, constraint_positions, constraint_response,
-    contact_point, forward_kinematics, impulse_solve, project_configuration,
+    Constraint, Data, PlanarData, PlanarTree, cholesky_solve, constrained_dynamics, constraint_positions,
+    constraint_response, contact_point, forward_kinematics, impulse_solve, planar_constrained_dynamics,
+    project_configuration,
 };
 use crate::num::OdeSystem;
 use std::cell::RefCell;
@@ -149,12 +151,15 @@ impl<'a> IntoIterator for &'a PhaseConstraints {
     }
 }
 
-/// The model with its workspace.
+/// The model with its workspaces: the spatial core's, and the planar fast path's that the
+/// right-hand sides run on ([`NineSegment::rates`]).
 #[derive(Debug, Clone)]
 pub struct NineSegment {
     pub body: HumanBody,
     pub tree: NineSegmentTree,
     pub data: Data<f64>,
+    pub planar: PlanarTree,
+    pub planar_data: PlanarData,
 }
 
 impl NineSegment {
@@ -162,7 +167,12 @@ impl NineSegment {
         body.check()?;
         let tree = body.nine_segment_tree()?;
         let data = Data::new(&tree.model);
-        Ok(NineSegment { body: body.clone(), tree, data })
+        let planar = PlanarTree::new(&tree.model).ok_or_else(|| HumanError::Invalid {
+            what: body.name.clone(),
+            reason: "the nine-segment tree is not planar".into(),
+        })?;
+        let planar_data = PlanarData::new(&planar);
+        Ok(NineSegment { body: body.clone(), tree, data, planar, planar_data })
     }
 
     /// Velocity coordinates of the joint moments (`B e_k` is the unit vector there).
@@ -213,6 +223,20 @@ impl NineSegment {
             tau[*j] = u[k];
         }
         tau
+    }
+
+    /// `q''` at `(q, v)` under the generalized forces `tau` and `constraints`, on the planar
+    /// fast path ([`planar_constrained_dynamics`]; the same as [`NineSegment::accelerations`]
+    /// to rounding).
+    pub fn rates(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        constraints: &[Constraint],
+    ) -> std::result::Result<&[f64], crate::mech::multibody::MultibodyError> {
+        let (qdd, _) = planar_constrained_dynamics(&self.planar, &mut self.planar_data, q, v, tau, constraints)?;
+        Ok(qdd)
     }
 
     /// `q''` and the multipliers at `(q, v)` under moments `u` in `phase`.
@@ -378,10 +402,10 @@ impl OdeSystem for PhaseOde {
         for (k, j) in m.actuated().iter().enumerate() {
             tau[*j] = self.u[k];
         }
-        let m = &mut *m;
-        match constrained_dynamics(&m.tree.model, &mut m.data, q, v, &tau[..nv], &cons) {
-            Ok((qdd, _)) => dx[nv..].copy_from_slice(qdd),
+        match m.rates(q, v, &tau[..nv], &cons) {
+            Ok(qdd) => dx[nv..].copy_from_slice(qdd),
             Err(_) => dx[nv..].fill(f64::NAN),
         }
     }
 }
+

@@ -24,8 +24,10 @@ use crate::human::error::{HumanError, Result, out_of_range};
 use crate::human::inverse::{WholeBodyInverse, foot_contact};
 use crate::human::nine_segment::{ContactMargins, FootLoad, NU, NineSegment, Phase};
 use crate::human::trial_motion::{NQ, TrialMotion};
-use crate::mech::multibody::{Constraint, constrained_dynamics};
-use crate::num::{Integrator, Method, OdeSystem, Options, Stats};
+use crate::mech::multibody::Constraint;
+use crate::num::{
+    Integrator, Method, NumError, OdeSystem, Options, Rosenbrock, RosenbrockOptions, Stats, StiffSystem,
+};
 use std::cell::RefCell;
 
 /// The six driven joints (hip, knee, ankle; left, right) as indices into the moments `u`.
@@ -60,6 +62,26 @@ pub enum Moments {
     Kinematic,
 }
 
+/// The integrator of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stepper {
+    /// Dormand-Prince 8(5,3), explicit ([`crate::num::Method::Dop853`]).
+    Dop853,
+    /// The Rosenbrock-W method ROS34PW2, linearly implicit ([`crate::num::rosenbrock`]): for
+    /// the stiff tracked model, whose PD feedback on the light feet gives damping rates
+    /// `kd / I` of the order of 10^4 /s that bound an explicit method's step.
+    Ros34pw2,
+}
+
+impl Stepper {
+    pub fn label(&self) -> &'static str {
+        match self {
+            Stepper::Dop853 => "dop853",
+            Stepper::Ros34pw2 => "ros34pw2",
+        }
+    }
+}
+
 /// What to simulate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulationSettings {
@@ -67,8 +89,11 @@ pub struct SimulationSettings {
     pub moments: Moments,
     /// Which gait cycle: right foot strike `stride` to the next.
     pub stride: usize,
-    /// Tolerance (relative and absolute) of dop853.
+    /// Tolerance (relative and absolute) of the integrator.
     pub tol: f64,
+    /// The integrator: [`SimulationSettings::new`] takes ROS34PW2 with tracking (stiff) and
+    /// dop853 without.
+    pub stepper: Stepper,
     /// A joint farther than this from the measured angle has departed \[rad\].
     pub departure: f64,
     /// The run stops when a joint is farther than this \[rad\].
@@ -77,8 +102,13 @@ pub struct SimulationSettings {
 
 impl SimulationSettings {
     pub fn new(tracking: Tracking) -> SimulationSettings {
+        let stepper = match tracking {
+            Tracking::None => Stepper::Dop853,
+            Tracking::Pd { .. } => Stepper::Ros34pw2,
+        };
         SimulationSettings {
             tracking,
+            stepper,
             moments: Moments::Plates,
             stride: 1,
             tol: 1e-8,
@@ -286,8 +316,7 @@ impl IntervalOde {
         for (k, j) in self.actuated.iter().enumerate() {
             w.tau[*j] = u[k];
         }
-        let (qdd, _) =
-            constrained_dynamics(&w.model.tree.model, &mut w.model.data, q, v, &w.tau, &self.constraints)?;
+        let qdd = w.model.rates(q, v, &w.tau, &self.constraints)?;
         dx[nv..].copy_from_slice(qdd);
         Ok(())
     }
@@ -302,6 +331,48 @@ impl OdeSystem for IntervalOde {
     fn rhs(&self, t: f64, x: &[f64], dx: &mut [f64]) {
         if self.accelerations(t, x, dx).is_err() {
             dx.fill(f64::NAN);
+        }
+    }
+}
+
+/// Its Jacobian by forward differences (the stepper's).
+impl StiffSystem for IntervalOde {}
+
+/// Either integrator, stepped the same way.
+enum Steps {
+    Explicit(Integrator),
+    Stiff(Rosenbrock),
+}
+
+impl Steps {
+    fn restart(&mut self, t: f64, x: &[f64]) {
+        match self {
+            Steps::Explicit(i) => i.restart(t, x),
+            Steps::Stiff(r) => r.restart(t, x),
+        }
+    }
+    fn step(&mut self, sys: &IntervalOde, t_end: f64) -> std::result::Result<(), NumError> {
+        match self {
+            Steps::Explicit(i) => i.step(sys, t_end),
+            Steps::Stiff(r) => r.step(sys, t_end),
+        }
+    }
+    fn t(&self) -> f64 {
+        match self {
+            Steps::Explicit(i) => i.t(),
+            Steps::Stiff(r) => r.t(),
+        }
+    }
+    fn x(&self) -> &[f64] {
+        match self {
+            Steps::Explicit(i) => i.x(),
+            Steps::Stiff(r) => r.x(),
+        }
+    }
+    fn stats(&self) -> Stats {
+        match self {
+            Steps::Explicit(i) => i.stats(),
+            Steps::Stiff(r) => r.stats(),
         }
     }
 }
@@ -389,7 +460,13 @@ pub fn simulate(
         v[leg.joints[3]] = 0.0;
     }
     let opts = Options { rtol: settings.tol, atol: settings.tol, ..Options::with_method(Method::Dop853) };
-    let mut integ = Integrator::new(opts, 2 * nv);
+    let mut integ = match settings.stepper {
+        Stepper::Dop853 => Steps::Explicit(Integrator::new(opts, 2 * nv)),
+        Stepper::Ros34pw2 => {
+            let o = RosenbrockOptions { rtol: settings.tol, atol: settings.tol, h_max: f64::INFINITY };
+            Steps::Stiff(Rosenbrock::new(o, 2 * nv))
+        }
+    };
     let mut stats = Stats::default();
     let mut samples = Vec::with_capacity(last - first + 1);
     let mut phase = phase_at(motion, first);

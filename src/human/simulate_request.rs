@@ -40,7 +40,7 @@ pub struct SimulateRequest {
     pub gravity: Option<f64>,
     /// Which gait cycle (0 the first), right foot strike to right foot strike.
     pub stride: usize,
-    /// Tolerance (relative and absolute) of dop853, in \[1e-14, 1e-2\].
+    /// Tolerance (relative and absolute) of the integrator, in \[1e-14, 1e-2\].
     pub tol: f64,
 }
 

@@ -30,6 +30,12 @@ impl Controller {
         Self::new(0.9, 0.333, 6.0, 0.0, 1.0 / 8.0)
     }
 
+    /// ROS34PW2 ([`super::rosenbrock`]): the error estimate is of order 2, so `expo1 = 1/3`;
+    /// SAFE 0.9, FAC1 0.2, FAC2 6.
+    pub fn ros34pw2() -> Self {
+        Self::new(0.9, 0.2, 6.0, 0.0, 1.0 / 3.0)
+    }
+
     fn new(safe: f64, fac_min: f64, fac_max: f64, beta: f64, expo1: f64) -> Self {
         Controller { safe, fac_min, fac_max, beta, expo1, facold: 1e-4, last_rejected: false }
     }

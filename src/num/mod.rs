@@ -9,8 +9,10 @@ pub mod event;
 pub mod fixed;
 pub mod integrate;
 pub mod integrator;
+pub mod lu;
 pub mod method;
 pub mod rk;
+pub mod rosenbrock;
 pub mod system;
 #[cfg(test)]
 pub mod testutil;
@@ -21,4 +23,5 @@ pub use event::{Direction, locate_event, locate_event_from};
 pub use integrate::integrate;
 pub use integrator::{Integrator, Stats};
 pub use method::{DEFAULT_MAX_STEPS, Method, Options};
+pub use rosenbrock::{Rosenbrock, RosenbrockOptions, StiffSystem};
 pub use system::OdeSystem;

@@ -160,26 +160,54 @@ pub(crate) fn solve_multipliers<T: Real>(
     data: &mut Data<T>,
     what: &'static str,
 ) -> Result<(), MultibodyError> {
-    let (nv, m) = (model.nv, data.rows);
+    let d = data;
+    schur_solve(
+        model.nv,
+        d.rows,
+        &d.chol,
+        &d.jac,
+        &mut d.linv_jt,
+        &mut d.schur,
+        &mut d.schur_chol,
+        &mut d.lambda,
+        what,
+    )
+}
+
+/// [`solve_multipliers`] on slices: `m` rows of `J` (`m x nv`, row-major) in `jac`, the
+/// factor `L` of `M` in `chol`, the right-hand side in `lambda[..m]`; `W = L^-1 J^T` into
+/// `linv_jt`, `J M^-1 J^T` and its factor into `schur` and `schur_chol`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn schur_solve<T: Real>(
+    nv: usize,
+    m: usize,
+    chol: &[T],
+    jac: &[T],
+    linv_jt: &mut [T],
+    schur: &mut [T],
+    schur_chol: &mut [T],
+    lambda: &mut [T],
+    what: &'static str,
+) -> Result<(), MultibodyError> {
     for r in 0..m {
-        let row = &mut data.linv_jt[r * nv..(r + 1) * nv];
-        row.copy_from_slice(&data.jac[r * nv..(r + 1) * nv]);
-        forward_substitute(&data.chol, row, nv);
+        let row = &mut linv_jt[r * nv..(r + 1) * nv];
+        row.copy_from_slice(&jac[r * nv..(r + 1) * nv]);
+        forward_substitute(chol, row, nv);
     }
     for r in 0..m {
-        let wr = &data.linv_jt[r * nv..(r + 1) * nv];
+        let wr = &linv_jt[r * nv..(r + 1) * nv];
         for s in 0..=r {
-            let ws = &data.linv_jt[s * nv..(s + 1) * nv];
+            let ws = &linv_jt[s * nv..(s + 1) * nv];
             let mut a = c::<T>(0.0);
             for (x, y) in wr.iter().zip(ws) {
                 a += *x * *y;
             }
-            data.schur[r * m + s] = a;
-            data.schur[s * m + r] = a;
+            schur[r * m + s] = a;
+            schur[s * m + r] = a;
         }
     }
-    cholesky(&data.schur[..m * m], &mut data.schur_chol[..m * m], m, what)?;
-    cholesky_solve(&data.schur_chol[..m * m], &mut data.lambda[..m], m);
+    cholesky(&schur[..m * m], &mut schur_chol[..m * m], m, what)?;
+    cholesky_solve(&schur_chol[..m * m], &mut lambda[..m], m);
     Ok(())
 }
 

@@ -82,6 +82,7 @@ mod joint;
 mod kinematics;
 mod legged;
 mod model;
+mod planar;
 mod projection;
 mod rnea;
 pub mod spatial;
@@ -106,6 +107,7 @@ pub use kinematics::{
 };
 pub use legged::{LeggedTree, LeggedTreeError};
 pub use model::{Body, Contact, ContactRows, Joint, Model, TreeError};
+pub use planar::{PlanarData, PlanarTree, planar_constrained_dynamics};
 pub use projection::{constraint_positions, project_configuration};
 pub use rnea::{bias_force, force_at_point, inverse_dynamics};
 
