@@ -2,7 +2,7 @@
 //! (double support, both feet flat, toes locked: 8 constraint rows on 11 coordinates) and one
 //! simulated gait cycle (1.17 s, right foot strike to right foot strike) at tolerance 1e-8,
 //! driven by the inverse-dynamics moments with PD tracking (`ambler human simulate --track pd`),
-//! by ROS34PW2 (the default with tracking) and by dop853. The right-hand side runs on the
+//! by dop853 (the default) and by ROS34PW2. The right-hand side runs on the
 //! planar fast path; the spatial core's `constrained_dynamics` on the same state is measured
 //! beside it.
 
@@ -11,8 +11,8 @@ use ambler::human::body::HumanBody;
 use ambler::human::inverse::whole_body_inverse;
 use ambler::human::nine_segment::{FootContact, NineSegment, Phase, PhaseOde};
 use ambler::human::simulate::{SimulationSettings, Stepper, Tracking, simulate};
-use ambler::mech::multibody::constrained_dynamics;
 use ambler::human::trial_motion::{default_settings, trial_motion};
+use ambler::mech::multibody::constrained_dynamics;
 use ambler::num::OdeSystem;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::cell::RefCell;
@@ -46,12 +46,12 @@ fn human(c: &mut Criterion) {
             constrained_dynamics(&m.tree.model, &mut m.data, q, v, &tau, &cons).map(|(a, _)| a[0]).unwrap()
         })
     });
-    c.bench_function("nine-segment gait cycle, ros34pw2 tol 1e-8, PD tracking", |b| {
+    c.bench_function("nine-segment gait cycle, dop853 tol 1e-8, PD tracking", |b| {
         b.iter(|| simulate(&model, &motion, &inverse, &settings).expect("the cycle"))
     });
-    let explicit = SimulationSettings { stepper: Stepper::Dop853, ..settings };
-    c.bench_function("nine-segment gait cycle, dop853 tol 1e-8, PD tracking", |b| {
-        b.iter(|| simulate(&model, &motion, &inverse, &explicit).expect("the cycle"))
+    let stiff = SimulationSettings { stepper: Stepper::Ros34pw2, ..settings };
+    c.bench_function("nine-segment gait cycle, ros34pw2 tol 1e-8, PD tracking", |b| {
+        b.iter(|| simulate(&model, &motion, &inverse, &stiff).expect("the cycle"))
     });
 }
 

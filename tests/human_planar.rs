@@ -20,9 +20,12 @@ fn the_planar_right_hand_side_is_the_spatial_cores_in_every_phase() {
                 let phase = Phase { feet: [left, right], toes_locked };
                 let k = n as f64;
                 let q: Vec<f64> = (0..11)
-                    .map(|i| 0.3 * ((i as f64 + 1.0) * (0.7 + 0.1 * k)).sin() + if i == 0 { 1.7 } else { 0.0 })
+                    .map(|i| {
+                        0.3 * ((i as f64 + 1.0) * (0.7 + 0.1 * k)).sin() + if i == 0 { 1.7 } else { 0.0 }
+                    })
                     .collect();
-                let v: Vec<f64> = (0..11).map(|i| 1.5 * ((i as f64 + 2.0) * (1.3 + 0.07 * k)).cos()).collect();
+                let v: Vec<f64> =
+                    (0..11).map(|i| 1.5 * ((i as f64 + 2.0) * (1.3 + 0.07 * k)).cos()).collect();
                 let u: [f64; NU] = std::array::from_fn(|i| 40.0 * (i as f64 - 3.5) + k);
                 let tau = m.tau(&u);
                 let cons = m.constraints(&phase);
@@ -48,17 +51,40 @@ fn the_planar_right_hand_side_is_the_spatial_cores_in_every_phase() {
 
 #[test]
 fn a_tree_that_leaves_the_plane_has_no_planar_view() {
-    let hinge = |axis: [f64; 3]| Joint { kind: JointKind::Revolute { axis }, placement: Transform::identity() };
+    let hinge =
+        |axis: [f64; 3]| Joint { kind: JointKind::Revolute { axis }, placement: Transform::identity() };
     let mut flat = Model::new([0.0, -9.81, 0.0]);
-    flat.add_body(None, hinge([0.0, 0.0, 1.0]), "a", 1.0, [0.5, 0.0, 0.0], [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]])
-        .unwrap();
+    flat.add_body(
+        None,
+        hinge([0.0, 0.0, 1.0]),
+        "a",
+        1.0,
+        [0.5, 0.0, 0.0],
+        [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]],
+    )
+    .unwrap();
     assert!(PlanarTree::new(&flat).is_some());
     let mut tilted = flat.clone();
-    tilted.add_body(Some(0), hinge([1.0, 0.0, 0.0]), "b", 1.0, [0.0; 3], [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]])
+    tilted
+        .add_body(
+            Some(0),
+            hinge([1.0, 0.0, 0.0]),
+            "b",
+            1.0,
+            [0.0; 3],
+            [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]],
+        )
         .unwrap();
     assert!(PlanarTree::new(&tilted).is_none());
     let mut off = flat.clone();
-    off.add_body(Some(0), hinge([0.0, 0.0, 1.0]), "c", 1.0, [0.0, 0.0, 0.2], [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]])
-        .unwrap();
+    off.add_body(
+        Some(0),
+        hinge([0.0, 0.0, 1.0]),
+        "c",
+        1.0,
+        [0.0, 0.0, 0.2],
+        [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]],
+    )
+    .unwrap();
     assert!(PlanarTree::new(&off).is_none());
 }

@@ -1,7 +1,8 @@
 //! Checks that stepping, dense output and event location do not allocate.
 
 use ambler::num::{
-    Direction, Integrator, Method, OdeSystem, Options, Rosenbrock, RosenbrockOptions, StiffSystem, locate_event,
+    Direction, Integrator, Method, OdeSystem, Options, Rosenbrock, RosenbrockOptions, StiffSystem,
+    locate_event,
 };
 #[path = "support/counting_alloc.rs"]
 mod counting_alloc;
@@ -65,7 +66,10 @@ fn rosenbrock_stepping_does_not_allocate() {
         let sys = Chain(n);
         let mut x0 = vec![0.0; 2 * n];
         x0[0] = 1.0;
-        let mut r = Rosenbrock::new(RosenbrockOptions { rtol: 1e-8, atol: 1e-8, h_max: f64::INFINITY }, sys.dim());
+        let mut r = Rosenbrock::new(
+            RosenbrockOptions { rtol: 1e-8, atol: 1e-8, h_max: f64::INFINITY, jacobian_age: usize::MAX },
+            sys.dim(),
+        );
         r.reset(0.0, &x0);
         let before = allocs();
         while r.t() < 20.0 {

@@ -4,9 +4,7 @@
 //! at its order 3, whatever matrix it is given in place of the Jacobian.
 
 use ambler::num::lu::{lu_factor, lu_solve};
-use ambler::num::{
-    Method, OdeSystem, Options, Rosenbrock, RosenbrockOptions, Stats, StiffSystem, integrate,
-};
+use ambler::num::{Method, OdeSystem, Options, Rosenbrock, RosenbrockOptions, Stats, StiffSystem, integrate};
 
 /// Robertson's chemical kinetics (HNW II, Sec. IV.1, (1.4)), with its exact Jacobian.
 struct Robertson;
@@ -84,7 +82,7 @@ fn run<S: StiffSystem>(sys: &S, o: RosenbrockOptions, x0: &[f64], t1: f64) -> (V
 }
 
 fn tol(t: f64) -> RosenbrockOptions {
-    RosenbrockOptions { rtol: t, atol: t, h_max: f64::INFINITY }
+    RosenbrockOptions { rtol: t, atol: t, h_max: f64::INFINITY, jacobian_age: usize::MAX }
 }
 
 #[test]
@@ -106,7 +104,7 @@ fn lu_solves_a_system_that_needs_pivoting_and_refuses_a_singular_one() {
 #[test]
 fn robertson_at_t_40_is_hairer_wanners_reference() {
     // HNW II, Sec. IV.10 (problem ROBER): y(40) = (0.7158271, 0.9185535e-5, 0.2841637)
-    let o = RosenbrockOptions { rtol: 1e-8, atol: 1e-14, h_max: f64::INFINITY };
+    let o = RosenbrockOptions { rtol: 1e-8, atol: 1e-14, h_max: f64::INFINITY, jacobian_age: usize::MAX };
     let (y, s, jacs) = run(&Robertson, o, &[1.0, 0.0, 0.0], 40.0);
     assert!((y[0] - 0.7158271).abs() < 1e-6, "{y:?}");
     assert!((y[1] - 0.9185535e-5).abs() < 1e-11, "{y:?}");
@@ -148,7 +146,7 @@ fn on_a_non_stiff_problem_it_agrees_with_dop853_and_converges_at_order_3_whateve
     // error falls by 2^3, with W the Jacobian of the start kept throughout and with W = 0
     for zero_w in [false, true] {
         let err = |h: f64| {
-            let o = RosenbrockOptions { rtol: 1e6, atol: 1e6, h_max: h };
+            let o = RosenbrockOptions { rtol: 1e6, atol: 1e6, h_max: h, jacobian_age: usize::MAX };
             let (x, s, _) = run(&Pendulum { zero_w }, o, &x0, t1);
             assert_eq!(s.rejected, 0);
             (x[0] - xd[0]).abs().max((x[1] - xd[1]).abs())

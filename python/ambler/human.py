@@ -89,7 +89,7 @@ class HumanSimulation:
         self.tracking: str = d["tracking"]
         self.moments: str = d["moments"]
         self.tolerance: float = d["tolerance"]
-        #: ``"ros34pw2"`` (the stiff stepper, with tracking) or ``"dop853"`` (open loop)
+        #: the integrator, ``"dop853"`` (``"ros34pw2"`` from the library's ``Stepper``)
         self.integrator: str = d["integrator"]
         #: why the run ended before the cycle did, or None
         self.stopped: str | None = d["stopped"]
@@ -134,9 +134,9 @@ def human_simulate(
     a C3D trial, as ``ambler human simulate FILE`` with the same options: ``track`` (``"none"``,
     open loop, or ``"pd"`` with gains ``kp`` [N m/rad], default 3000, and ``kd`` [N m s/rad],
     default 100), ``moments`` (``"plates"`` or ``"kinematic"``), ``gravity`` [m/s^2] (default
-    the body file's), ``stride`` (the gait cycle, 0 the first), ``tol`` (the integrator's
-    tolerance, in [1e-14, 1e-2]: ROS34PW2's with tracking, dop853's open loop). Bad options
-    raise :class:`ParameterError`, an unreadable trial :class:`TrialFileError`."""
+    the body file's), ``stride`` (the gait cycle, 0 the first), ``tol`` (dop853's tolerance, in
+    [1e-14, 1e-2]). Bad options raise :class:`ParameterError`, an unreadable trial
+    :class:`TrialFileError`."""
     return HumanSimulation(
         _ambler.human_simulate(
             os.fspath(file),

@@ -37,8 +37,7 @@ pub struct HumanSimulateArgs {
     /// Which gait cycle of the trial (0 the first), right foot strike to right foot strike.
     #[arg(long, default_value_t = 1)]
     pub stride: usize,
-    /// Tolerance (relative and absolute) of the integrator (ROS34PW2 with tracking, dop853
-    /// without), in [1e-14, 1e-2].
+    /// Tolerance (relative and absolute) of dop853, in [1e-14, 1e-2].
     #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     pub tol: f64,
     /// Write every frame (coordinates simulated and measured, moments, ground forces) here (CSV).

@@ -20,8 +20,8 @@
 //! ball exactly when both normal forces are positive, so the first check covers the last.
 
 use crate::human::body::{HumanBody, NineSegmentTree};
-use crate::human::error::Result;
 use crate::human::error::HumanError;
+use crate::human::error::Result;
 use crate::mech::multibody::{
     Constraint, Data, PlanarData, PlanarTree, cholesky_solve, constrained_dynamics, constraint_positions,
     constraint_response, contact_point, forward_kinematics, impulse_solve, planar_constrained_dynamics,
@@ -235,7 +235,8 @@ impl NineSegment {
         tau: &[f64],
         constraints: &[Constraint],
     ) -> std::result::Result<&[f64], crate::mech::multibody::MultibodyError> {
-        let (qdd, _) = planar_constrained_dynamics(&self.planar, &mut self.planar_data, q, v, tau, constraints)?;
+        let (qdd, _) =
+            planar_constrained_dynamics(&self.planar, &mut self.planar_data, q, v, tau, constraints)?;
         Ok(qdd)
     }
 
@@ -408,4 +409,3 @@ impl OdeSystem for PhaseOde {
         }
     }
 }
-

@@ -67,9 +67,11 @@ pub enum Moments {
 pub enum Stepper {
     /// Dormand-Prince 8(5,3), explicit ([`crate::num::Method::Dop853`]).
     Dop853,
-    /// The Rosenbrock-W method ROS34PW2, linearly implicit ([`crate::num::rosenbrock`]): for
-    /// the stiff tracked model, whose PD feedback on the light feet gives damping rates
-    /// `kd / I` of the order of 10^4 /s that bound an explicit method's step.
+    /// The Rosenbrock-W method ROS34PW2, linearly implicit ([`crate::num::rosenbrock`]): the
+    /// tracked model is stiff (the PD feedback on the light feet gives damping rates `kd / I`
+    /// of the order of 10^4 /s, which bound an explicit method's step), and at tolerance 1e-4
+    /// this takes a third of dop853's right-hand sides; at 1e-8 its order 3 needs more steps
+    /// than dop853's stability does (README, Speed).
     Ros34pw2,
 }
 
@@ -91,8 +93,7 @@ pub struct SimulationSettings {
     pub stride: usize,
     /// Tolerance (relative and absolute) of the integrator.
     pub tol: f64,
-    /// The integrator: [`SimulationSettings::new`] takes ROS34PW2 with tracking (stiff) and
-    /// dop853 without.
+    /// The integrator ([`SimulationSettings::new`]: dop853).
     pub stepper: Stepper,
     /// A joint farther than this from the measured angle has departed \[rad\].
     pub departure: f64,
@@ -102,13 +103,9 @@ pub struct SimulationSettings {
 
 impl SimulationSettings {
     pub fn new(tracking: Tracking) -> SimulationSettings {
-        let stepper = match tracking {
-            Tracking::None => Stepper::Dop853,
-            Tracking::Pd { .. } => Stepper::Ros34pw2,
-        };
         SimulationSettings {
             tracking,
-            stepper,
+            stepper: Stepper::Dop853,
             moments: Moments::Plates,
             stride: 1,
             tol: 1e-8,
@@ -357,6 +354,12 @@ impl Steps {
             Steps::Stiff(r) => r.step(sys, t_end),
         }
     }
+    /// A new phase: its constraints move the stiff directions.
+    fn new_phase(&mut self) {
+        if let Steps::Stiff(r) = self {
+            r.refresh_jacobian();
+        }
+    }
     fn t(&self) -> f64 {
         match self {
             Steps::Explicit(i) => i.t(),
@@ -463,7 +466,9 @@ pub fn simulate(
     let mut integ = match settings.stepper {
         Stepper::Dop853 => Steps::Explicit(Integrator::new(opts, 2 * nv)),
         Stepper::Ros34pw2 => {
-            let o = RosenbrockOptions { rtol: settings.tol, atol: settings.tol, h_max: f64::INFINITY };
+            let tol = settings.tol;
+            let o =
+                RosenbrockOptions { rtol: tol, atol: tol, h_max: f64::INFINITY, jacobian_age: usize::MAX };
             Steps::Stiff(Rosenbrock::new(o, 2 * nv))
         }
     };
@@ -497,6 +502,7 @@ pub fn simulate(
             let (qs, vs) = x.split_at_mut(nv);
             anchors = holds.anchors(&mut m, qs, &phase, &measured)?;
             m.project(qs, vs, &phase, &anchors)?;
+            integ.new_phase();
         }
         let ode = IntervalOde {
             work: RefCell::new(Work { model: m.clone(), tau: vec![0.0; nv] }),

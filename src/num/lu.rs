@@ -56,4 +56,3 @@ pub fn lu_solve(lu: &[f64], piv: &[usize], b: &mut [f64], n: usize) {
         b[i] = (b[i] - s) / lu[i * n + i];
     }
 }
-

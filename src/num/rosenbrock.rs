@@ -69,6 +69,9 @@ pub struct RosenbrockOptions {
     pub rtol: f64,
     pub atol: f64,
     pub h_max: f64,
+    /// A Jacobian is computed again once `W` is this many accepted steps old (and where a
+    /// step with an older one is rejected); `usize::MAX`: only then.
+    pub jacobian_age: usize,
 }
 
 /// The ROS34PW2 stepper, every buffer allocated in [`Rosenbrock::new`].
@@ -85,6 +88,8 @@ pub struct Rosenbrock {
     jac: Vec<f64>,
     jac_valid: bool,
     jac_fresh: bool,
+    /// Accepted steps since `W` was computed.
+    jac_age: usize,
     /// `1 - h gamma W` factored, and its pivots.
     lu: Vec<f64>,
     piv: Vec<usize>,
@@ -112,6 +117,7 @@ impl Rosenbrock {
             jac: vec![0.0; dim * dim],
             jac_valid: false,
             jac_fresh: false,
+            jac_age: 0,
             lu: vec![0.0; dim * dim],
             piv: vec![0; dim],
             k: vec![0.0; STAGES * dim],
@@ -150,6 +156,12 @@ impl Rosenbrock {
         self.jac_valid = valid;
     }
 
+    /// Compute a Jacobian before the next step (after a change of the system that moves its
+    /// stiff directions: a new set of constraints).
+    pub fn refresh_jacobian(&mut self) {
+        self.jac_valid = false;
+    }
+
     pub fn t(&self) -> f64 {
         self.t
     }
@@ -185,6 +197,7 @@ impl Rosenbrock {
         self.jacobians += 1;
         self.jac_valid = true;
         self.jac_fresh = true;
+        self.jac_age = 0;
         if sys.jacobian(self.t, &self.x, &mut self.jac) {
             return;
         }
@@ -272,11 +285,12 @@ impl Rosenbrock {
             return Ok(());
         }
         self.ensure_f0(sys)?;
-        if !self.jac_valid {
+        if !self.jac_valid || self.jac_age >= self.opts.jacobian_age {
             self.update_jacobian(sys);
         }
         if self.h_next == 0.0 {
-            let lim = StepLimits { atol: self.opts.atol, rtol: self.opts.rtol, h_max: self.opts.h_max, order: 3 };
+            let lim =
+                StepLimits { atol: self.opts.atol, rtol: self.opts.rtol, h_max: self.opts.h_max, order: 3 };
             let m = sys.error_dim().min(self.dim);
             let (x, f0) = (&self.x, &self.f0);
             self.h_next = initial_step(sys, lim, m, self.t, x, f0, 1.0, &mut self.ytmp, &mut self.ftmp);
@@ -300,6 +314,7 @@ impl Rosenbrock {
                 std::mem::swap(&mut self.x, &mut self.x_new);
                 self.f0_valid = false;
                 self.jac_fresh = false;
+                self.jac_age += 1;
                 self.stats.accepted += 1;
                 return Ok(());
             }
@@ -312,4 +327,3 @@ impl Rosenbrock {
         }
     }
 }
-

@@ -83,7 +83,11 @@ impl PInertia {
     #[inline(always)]
     fn mul(self, v: P3) -> P3 {
         let h = self.h;
-        P3 { w: self.i * v.w + h[0] * v.y - h[1] * v.x, x: self.m * v.x - h[1] * v.w, y: self.m * v.y + h[0] * v.w }
+        P3 {
+            w: self.i * v.w + h[0] * v.y - h[1] * v.x,
+            x: self.m * v.x - h[1] * v.w,
+            y: self.m * v.y + h[0] * v.w,
+        }
     }
 }
 
@@ -158,7 +162,12 @@ impl PlanarTree {
             let e = j.placement.rot;
             let about_z = e[2] == [0.0, 0.0, 1.0] && e[0][2] == 0.0 && e[1][2] == 0.0;
             let ic = b.inertia_com;
-            if !about_z || j.placement.trans[2] != 0.0 || b.com[2] != 0.0 || ic[0][2] != 0.0 || ic[1][2] != 0.0 {
+            if !about_z
+                || j.placement.trans[2] != 0.0
+                || b.com[2] != 0.0
+                || ic[0][2] != 0.0
+                || ic[1][2] != 0.0
+            {
                 return None;
             }
             // E = R^T: row 0 is (cos, sin)
@@ -261,7 +270,8 @@ fn dynamics_terms(t: &PlanarTree, d: &mut PlanarData, q: &[f64], v: &[f64]) {
         let [cf, sf] = t.phi[i];
         let jr = [ang_p[0] * cf - ang_p[1] * sf, ang_p[1] * cf + ang_p[0] * sf];
         let a = t.at[i];
-        let mut o = [org_p[0] + ang_p[0] * a[0] - ang_p[1] * a[1], org_p[1] + ang_p[1] * a[0] + ang_p[0] * a[1]];
+        let mut o =
+            [org_p[0] + ang_p[0] * a[0] - ang_p[1] * a[1], org_p[1] + ang_p[1] * a[0] + ang_p[0] * a[1]];
         let th = match t.joint[i] {
             PJoint::Revolute => q[qs],
             PJoint::Floating => {
@@ -295,7 +305,8 @@ fn dynamics_terms(t: &PlanarTree, d: &mut PlanarData, q: &[f64], v: &[f64]) {
                 d.cols[i] = [tx, ty, spin];
                 vel = vel.add(tx.scale(v[vs])).add(ty.scale(v[vs + 1]));
                 // translations fixed in the parent's frame, the spin in the body's
-                acc = acc.add(vel_p.cross_motion(tx).scale(v[vs])).add(vel_p.cross_motion(ty).scale(v[vs + 1]));
+                acc =
+                    acc.add(vel_p.cross_motion(tx).scale(v[vs])).add(vel_p.cross_motion(ty).scale(v[vs + 1]));
                 vel = vel.add(spin.scale(v[vs + 2]));
                 acc = acc.add(vel.cross_motion(spin).scale(v[vs + 2]));
             }
@@ -307,7 +318,8 @@ fn dynamics_terms(t: &PlanarTree, d: &mut PlanarData, q: &[f64], v: &[f64]) {
         let cb = t.com[i];
         let cw = [o[0] + rot[0] * cb[0] - rot[1] * cb[1], o[1] + rot[1] * cb[0] + rot[0] * cb[1]];
         let m = t.mass[i];
-        let inertia = PInertia { m, h: [m * cw[0], m * cw[1]], i: t.izz[i] + m * (cw[0] * cw[0] + cw[1] * cw[1]) };
+        let inertia =
+            PInertia { m, h: [m * cw[0], m * cw[1]], i: t.izz[i] + m * (cw[0] * cw[0] + cw[1] * cw[1]) };
         d.inertia[i] = inertia;
         // RNEA at q'' = 0, gravity as the base's upward acceleration
         let ag = P3 { w: acc.w, x: acc.x - t.gravity[0], y: acc.y - t.gravity[1] };
@@ -347,16 +359,28 @@ fn dynamics_terms(t: &PlanarTree, d: &mut PlanarData, q: &[f64], v: &[f64]) {
 }
 
 /// `J` and `J' v` of `constraints` into `d`; returns the rows.
-fn constraint_rows(t: &PlanarTree, d: &mut PlanarData, constraints: &[Constraint]) -> Result<usize, MultibodyError> {
+fn constraint_rows(
+    t: &PlanarTree,
+    d: &mut PlanarData,
+    constraints: &[Constraint],
+) -> Result<usize, MultibodyError> {
     let nv = t.nv;
     let mut rows = 0;
     for k in constraints {
         rows += match *k {
             Constraint::Contact(i) | Constraint::ContactNormal(i) if i >= t.contacts.len() => {
-                return Err(MultibodyError::NoSuchConstraint { what: "contact", index: i, count: t.contacts.len() });
+                return Err(MultibodyError::NoSuchConstraint {
+                    what: "contact",
+                    index: i,
+                    count: t.contacts.len(),
+                });
             }
             Constraint::Lock(i) if i >= nv => {
-                return Err(MultibodyError::NoSuchConstraint { what: "velocity coordinate", index: i, count: nv });
+                return Err(MultibodyError::NoSuchConstraint {
+                    what: "velocity coordinate",
+                    index: i,
+                    count: nv,
+                });
             }
             Constraint::Contact(_) => 2,
             _ => 1,
@@ -389,10 +413,8 @@ fn constraint_rows(t: &PlanarTree, d: &mut PlanarData, constraints: &[Constraint
         let (vb, ab) = (d.vel[b], d.acc[b]);
         let vpc = vb.at(pc);
         let apc = ab.at(pc);
-        let acc = [
-            apc[0] - vb.w * vpc[1] - ab.w * ct.offset[1],
-            apc[1] + vb.w * vpc[0] + ab.w * ct.offset[0],
-        ];
+        let acc =
+            [apc[0] - vb.w * vpc[1] - ab.w * ct.offset[1], apc[1] + vb.w * vpc[0] + ab.w * ct.offset[0]];
         let n = ct.normal;
         let mut j = Some(b);
         while let Some(bj) = j {
