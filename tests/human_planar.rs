@@ -32,15 +32,23 @@ fn the_planar_right_hand_side_is_the_spatial_cores_in_every_phase() {
                 let (qdd, l) = m.accelerations(&q, &v, &u, &phase).unwrap();
                 let fast = m.rates(&q, &v, &tau, &cons).unwrap().to_vec();
                 let lf = m.planar_data.lambda[..l.len()].to_vec();
-                for (a, b) in qdd.iter().zip(&fast).chain(l.iter().zip(&lf)) {
-                    let e = (a - b).abs() / (1.0 + a.abs());
-                    assert!(e < 1e-11, "{}: {a} vs {b}", phase.label());
-                    worst = worst.max(e);
+                // relative to each vector's largest entry (a locked joint's q'' is 0 in one and
+                // the rounding of the Schur solve, 1e-14 of the others, in the other)
+                for (x, y) in [(&qdd, &fast), (&l, &lf)] {
+                    let scale = 1.0 + x.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+                    for (a, b) in x.iter().zip(y.iter()) {
+                        let e = (a - b).abs() / scale;
+                        assert!(e < 1e-12, "{}: {a} vs {b}", phase.label());
+                        worst = worst.max(e);
+                    }
                 }
                 let d = &m.data;
                 let p = &m.planar_data;
-                for (a, b) in d.bias.iter().zip(&p.bias).chain(d.mass.iter().zip(&p.mass)) {
-                    assert!((a - b).abs() < 1e-11 * (1.0 + a.abs()), "{a} vs {b}");
+                for (x, y) in [(&d.bias, &p.bias), (&d.mass, &p.mass)] {
+                    let scale = 1.0 + x.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+                    for (a, b) in x.iter().zip(y.iter()) {
+                        assert!((a - b).abs() < 1e-12 * scale, "{a} vs {b}");
+                    }
                 }
             }
         }

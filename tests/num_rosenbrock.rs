@@ -81,8 +81,9 @@ fn run<S: StiffSystem>(sys: &S, o: RosenbrockOptions, x0: &[f64], t1: f64) -> (V
     (r.x().to_vec(), r.stats(), r.jacobians())
 }
 
+/// Tolerance `t`, a Jacobian every step.
 fn tol(t: f64) -> RosenbrockOptions {
-    RosenbrockOptions { rtol: t, atol: t, h_max: f64::INFINITY, jacobian_age: usize::MAX }
+    RosenbrockOptions { rtol: t, atol: t, h_max: f64::INFINITY, jacobian_age: 1 }
 }
 
 #[test]
@@ -104,7 +105,7 @@ fn lu_solves_a_system_that_needs_pivoting_and_refuses_a_singular_one() {
 #[test]
 fn robertson_at_t_40_is_hairer_wanners_reference() {
     // HNW II, Sec. IV.10 (problem ROBER): y(40) = (0.7158271, 0.9185535e-5, 0.2841637)
-    let o = RosenbrockOptions { rtol: 1e-8, atol: 1e-14, h_max: f64::INFINITY, jacobian_age: usize::MAX };
+    let o = RosenbrockOptions { rtol: 1e-8, atol: 1e-14, h_max: f64::INFINITY, jacobian_age: 1 };
     let (y, s, jacs) = run(&Robertson, o, &[1.0, 0.0, 0.0], 40.0);
     assert!((y[0] - 0.7158271).abs() < 1e-6, "{y:?}");
     assert!((y[1] - 0.9185535e-5).abs() < 1e-11, "{y:?}");
@@ -112,7 +113,12 @@ fn robertson_at_t_40_is_hairer_wanners_reference() {
     // the rates sum to zero, and every stage is a combination of them: mass is kept
     assert!((y.iter().sum::<f64>() - 1.0).abs() < 1e-12, "{y:?}");
     // an explicit method's step is held below 6 / |lambda| with lambda about -1e4 here
-    assert!(s.accepted < 2000 && jacs <= 1 + s.rejected, "{s:?}, {jacs} Jacobians");
+    assert!(s.accepted < 2000, "{s:?}, {jacs} Jacobians");
+    // a Jacobian kept from the start (and computed again only where a step fails) holds the
+    // step down: a W-method keeps its order with any W, its stability needs W near f_x
+    let lagged = RosenbrockOptions { jacobian_age: usize::MAX, ..o };
+    let (yl, sl, _) = run(&Robertson, lagged, &[1.0, 0.0, 0.0], 40.0);
+    assert!((yl[0] - y[0]).abs() < 1e-6 && sl.accepted > 10 * s.accepted, "{sl:?} vs {s:?}");
 }
 
 #[test]
@@ -126,11 +132,12 @@ fn van_der_pol_in_relaxation_takes_few_steps_where_dop853_needs_many() {
         xr -= g / (1.0 / xr - xr);
     }
     assert!((x[0] - xr).abs() < 1e-3, "{} vs the slow branch's {xr}", x[0]);
-    let opts = Options { rtol: 1e-6, atol: 1e-6, ..Options::with_method(Method::Dop853) };
+    let opts =
+        Options { rtol: 1e-6, atol: 1e-6, max_steps: 10_000_000, ..Options::with_method(Method::Dop853) };
     let (xe, se) = integrate(&VanDerPol, opts, 0.0, &[2.0, 0.0], t1).unwrap();
     assert!((xe[0] - x[0]).abs() < 1e-5, "dop853 {} vs {}", xe[0], x[0]);
     assert!(se.accepted > 20 * s.accepted, "dop853 {se:?} vs ros34pw2 {s:?}");
-    assert!(jacs <= 1 + s.rejected, "{jacs} Jacobians, {s:?}");
+    assert_eq!(jacs, s.accepted, "a Jacobian each step: {s:?}");
     eprintln!("ros34pw2 {s:?} ({jacs} Jacobians), dop853 {se:?}");
 }
 
