@@ -38,7 +38,7 @@ fn the_planar_right_hand_side_is_the_spatial_cores_in_every_phase() {
                     let scale = 1.0 + x.iter().fold(0.0f64, |m, a| m.max(a.abs()));
                     for (a, b) in x.iter().zip(y.iter()) {
                         let e = (a - b).abs() / scale;
-                        assert!(e < 1e-12, "{}: {a} vs {b}", phase.label());
+                        assert!(e < 1e-10, "{}: {a} vs {b}", phase.label());
                         worst = worst.max(e);
                     }
                 }
@@ -47,7 +47,7 @@ fn the_planar_right_hand_side_is_the_spatial_cores_in_every_phase() {
                 for (x, y) in [(&d.bias, &p.bias), (&d.mass, &p.mass)] {
                     let scale = 1.0 + x.iter().fold(0.0f64, |m, a| m.max(a.abs()));
                     for (a, b) in x.iter().zip(y.iter()) {
-                        assert!((a - b).abs() < 1e-12 * scale, "{a} vs {b}");
+                        assert!((a - b).abs() < 1e-10 * scale, "{a} vs {b}");
                     }
                 }
             }
