@@ -44,8 +44,8 @@ pub fn lu_factor(a: &mut [f64], piv: &mut [usize], n: usize) -> bool {
 
 /// Overwrite `b` with `A^-1 b` from the factors of [`lu_factor`].
 pub fn lu_solve(lu: &[f64], piv: &[usize], b: &mut [f64], n: usize) {
-    for k in 0..n {
-        b.swap(k, piv[k]);
+    for (k, &p) in piv.iter().enumerate().take(n) {
+        b.swap(k, p);
     }
     for i in 0..n {
         let s: f64 = lu[i * n..i * n + i].iter().zip(&b[..i]).map(|(l, x)| l * x).sum();

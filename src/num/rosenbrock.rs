@@ -18,6 +18,9 @@
 //! evaluation of `f` a column (`delta_j = sqrt(eps max(1e-5, |x_j|))`, as in Hairer's
 //! RADAU5); each step factors `1 - h gamma W` by LU with partial pivoting ([`super::lu`]).
 
+// the tableau as Rang & Angermann publish it, to 16 digits
+#![allow(clippy::excessive_precision)]
+
 use super::control::{Controller, StepLimits, initial_step};
 use super::error::NumError;
 use super::integrator::Stats;

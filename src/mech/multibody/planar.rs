@@ -155,7 +155,7 @@ impl PlanarTree {
         }
         for (j, b) in model.joints.iter().zip(&model.bodies) {
             let kind = match j.kind {
-                JointKind::Revolute { axis } if axis == [0.0, 0.0, 1.0] => PJoint::Revolute,
+                JointKind::Revolute { axis: [0.0, 0.0, 1.0] } => PJoint::Revolute,
                 JointKind::Planar => PJoint::Floating,
                 _ => return None,
             };
