@@ -89,6 +89,8 @@ class HumanSimulation:
         self.tracking: str = d["tracking"]
         self.moments: str = d["moments"]
         self.tolerance: float = d["tolerance"]
+        #: the integrator, ``"dop853"`` (``"ros34pw2"`` from the library's ``Stepper``)
+        self.integrator: str = d["integrator"]
         #: why the run ended before the cycle did, or None
         self.stopped: str | None = d["stopped"]
         #: when a joint first left the measured angle by ``threshold_deg``: joint, time_s, percent

@@ -149,7 +149,8 @@ fn summary(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> Vec<S
     ));
     out.push(format!("tracking: {}", tracking_line(&s.tracking)));
     out.push(format!(
-        "dop853 at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
+        "{} at tolerance {}, projected onto the contacts every frame: {} steps ({} rejected), {} right-hand sides",
+        s.stepper.label(),
         ambler::io::shortest(s.tol),
         sim.stats.accepted,
         sim.stats.rejected,
@@ -212,6 +213,7 @@ fn json(sim: &Simulation, path: &str, body_name: &str, gravity: f64) -> serde_js
         "tracking": sim.settings.tracking.label(),
         "moments": match sim.settings.moments { Moments::Plates => "plates", Moments::Kinematic => "kinematic" },
         "tolerance": sim.settings.tol,
+        "integrator": sim.settings.stepper.label(),
         "frames": sim.samples.len(),
         "stopped": sim.stopped,
         "departure": sim.departure.as_ref().map(|d| serde_json::json!({
