@@ -61,7 +61,8 @@ pub enum Command {
     /// multiplier of the most stable gait in each cell.
     Stability(super::stability::StabilityArgs),
     /// Ballistic walking (Mochon & McMahon 1980): the unpowered swing joining two heel strikes
-    /// of a given step length and time, by shooting; one step or a grid of lengths and times.
+    /// of a given step length and time, by shooting, on stiff legs (compass) or with a free
+    /// swing knee (human-knee, chen-kneed); one step or a grid of lengths and times.
     Ballistic(super::ballistic::BallisticArgs),
     /// The gait lab: motion capture and force plates in, joint angles, moments and powers out.
     Gait(super::gait::GaitArgs),

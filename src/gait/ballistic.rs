@@ -9,26 +9,23 @@
 //! `2 l sin(alpha) = L`:
 //!   start  theta_st = gamma - alpha,   theta_sw = gamma + alpha,
 //!   end    theta_st = gamma + alpha,   theta_sw = gamma - alpha   (at the step time `T`).
-//! Shooting: Newton's method on the two unknown starting rates `(theta_st', theta_sw')` so that
-//! the flow of the unpowered double pendulum reaches the end angles at `T` (the Jacobian by
-//! central differences of the flow). A step is possible when the shooting converges and the
-//! ground's normal force on the stance foot stays positive throughout (Mochon and McMahon's
-//! condition); the swing foot's passage through the ground at mid-swing is ignored, as for
-//! the compass gait (Mochon and McMahon's knee, which lifts it, is not modelled here).
+//! Shooting (`ballistic_shoot.rs`): Newton's method on the two unknown starting rates
+//! `(theta_st', theta_sw')` so that the flow of the unpowered double pendulum reaches the end
+//! angles at `T`, with the exact Jacobian of the variational equations. A step is possible
+//! when the shooting converges and the ground's normal force on the stance foot stays positive
+//! throughout (Mochon and McMahon's condition); the swing foot's passage through the ground at
+//! mid-swing is ignored, as for the compass gait (the kneed swing, `ballistic_knee.rs`, lifts
+//! it).
 //!
 //! The reference time is the swing leg's natural half-period as a pendulum about a fixed
 //! hip, small amplitude: `T_n = pi sqrt(b / g)` for its point mass at `b` from the hip.
 
-use crate::error::{AmblerError, Result};
-use crate::hybrid::HybridModel;
-use crate::num::{OdeSystem, Options, integrate};
+use super::ballistic_shoot::{Lowest, check_time, grid, half_angle, sample_swing, shoot};
+use crate::error::Result;
+use crate::num::Options;
 use crate::walkers::{CompassGait, Walker, ground_reaction, slope_components};
 
-/// Newton's method stops when both end angles are met to this \[rad\].
-pub const ANGLE_TOLERANCE: f64 = 1e-10;
-const MAX_ITERATIONS: usize = 40;
-/// Samples along the swing at which the normal force is checked.
-const FORCE_SAMPLES: usize = 200;
+pub use super::ballistic_shoot::ANGLE_TOLERANCE;
 
 /// A solved swing: the starting rates that join the two heel strikes, and its checks.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,31 +50,9 @@ impl BallisticStep {
     }
 }
 
-/// The compass gait's swing equations as an ODE.
-struct Swing<'a>(&'a CompassGait);
-
-impl OdeSystem for Swing<'_> {
-    fn dim(&self) -> usize {
-        4
-    }
-    fn rhs(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
-        let f = self.0.field(0, &[x[0], x[1], x[2], x[3]]);
-        dx.copy_from_slice(&f);
-    }
-}
-
 /// The half-angle between the legs of a step of length `length`, `asin(L / (2 l))`.
 pub fn step_half_angle(walker: &CompassGait, length: f64) -> Result<f64> {
-    let l = walker.l;
-    if !(length > 0.0 && length < 2.0 * l) {
-        return Err(AmblerError::Inconsistent {
-            message: format!(
-                "step length {length} m is outside (0, {}) m, the reach of legs of length {l} m",
-                2.0 * l
-            ),
-        });
-    }
-    Ok((length / (2.0 * l)).asin())
+    half_angle(walker.l, length)
 }
 
 /// The swing leg's natural half-period about a fixed hip, `pi sqrt(b / g)` \[s\].
@@ -109,88 +84,24 @@ pub fn solve(
     guess: Option<[f64; 2]>,
     options: Options,
 ) -> Result<BallisticStep> {
-    if !(time > 0.0 && time.is_finite()) {
-        return Err(AmblerError::Inconsistent { message: format!("step time {time} s must be positive") });
-    }
+    check_time(time)?;
     let alpha = step_half_angle(walker, length)?;
     let gamma = walker.slope();
-    let start_angles = [gamma - alpha, gamma + alpha];
-    let target = [gamma + alpha, gamma - alpha];
-    let mut w = guess.unwrap_or_else(|| linear_start_rates(walker.l, walker.b, walker.g, alpha, time));
-    let flow = |w: [f64; 2]| -> Result<[f64; 4]> {
-        let x0 = [start_angles[0], start_angles[1], w[0], w[1]];
-        let (x, _) = integrate(&Swing(walker), options, 0.0, &x0, time)
-            .map_err(|e| AmblerError::StrideFailed { reason: e.to_string() })?;
-        Ok([x[0], x[1], x[2], x[3]])
-    };
-    let miss = |x: &[f64; 4]| [x[0] - target[0], x[1] - target[1]];
-    for iterations in 0..MAX_ITERATIONS {
-        let end = flow(w)?;
-        let r = miss(&end);
-        if r[0].abs().max(r[1].abs()) < ANGLE_TOLERANCE {
-            let start = [start_angles[0], start_angles[1], w[0], w[1]];
-            let (min_normal_force, min_normal_force_at) = min_normal_force(walker, &start, time, options)?;
-            return Ok(BallisticStep {
-                length,
-                time,
-                start,
-                end,
-                min_normal_force,
-                min_normal_force_at,
-                iterations,
-            });
-        }
-        // d(miss)/d(w) by central differences
-        let mut jac = [[0.0; 2]; 2];
-        for j in 0..2 {
-            let h = 1e-6 * (1.0 + w[j].abs());
-            let (mut up, mut down) = (w, w);
-            up[j] += h;
-            down[j] -= h;
-            let (ru, rd) = (miss(&flow(up)?), miss(&flow(down)?));
-            for i in 0..2 {
-                jac[i][j] = (ru[i] - rd[i]) / (2.0 * h);
-            }
-        }
-        let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
-        if !det.is_finite() || det.abs() < 1e-300 {
-            break;
-        }
-        let step = [(jac[1][1] * r[0] - jac[0][1] * r[1]) / det, (jac[0][0] * r[1] - jac[1][0] * r[0]) / det];
-        w = [w[0] - step[0], w[1] - step[1]];
-        if !(w[0].is_finite() && w[1].is_finite()) {
-            break;
-        }
-    }
-    let residual = flow(w).map(|x| {
-        let r = miss(&x);
-        r[0].abs().max(r[1].abs())
-    });
-    Err(AmblerError::FixedPointNotConverged { iters: MAX_ITERATIONS, residual: residual.unwrap_or(f64::NAN) })
-}
-
-/// The smallest normal force of the ground on the stance foot along the swing, and when.
-fn min_normal_force(
-    walker: &CompassGait,
-    start: &[f64; 4],
-    time: f64,
-    options: Options,
-) -> Result<(f64, f64)> {
-    let mut x = start.to_vec();
-    let normal =
-        |x: &[f64]| slope_components(walker.slope(), ground_reaction(walker, 0, &[x[0], x[1], x[2], x[3]])).0;
-    let mut best = (normal(&x), 0.0);
-    for i in 1..=FORCE_SAMPLES {
-        let (t0, t1) = (time * (i - 1) as f64 / FORCE_SAMPLES as f64, time * i as f64 / FORCE_SAMPLES as f64);
-        x = integrate(&Swing(walker), options, t0, &x, t1)
-            .map_err(|e| AmblerError::StrideFailed { reason: e.to_string() })?
-            .0;
-        let f = normal(&x);
-        if f < best.0 {
-            best = (f, t1);
-        }
-    }
-    Ok(best)
+    let w = guess.unwrap_or_else(|| linear_start_rates(walker.l, walker.b, walker.g, alpha, time));
+    let shot = shoot(walker, 0, &[gamma - alpha, gamma + alpha], &w, &[gamma + alpha, gamma - alpha], time, options)?;
+    let mut force = Lowest::new();
+    sample_swing(walker, 0, &shot.start, time, options, |t, x| {
+        force.see(t, slope_components(gamma, ground_reaction(walker, 0, x)).0)
+    })?;
+    Ok(BallisticStep {
+        length,
+        time,
+        start: shot.start,
+        end: shot.end,
+        min_normal_force: force.value,
+        min_normal_force_at: force.at,
+        iterations: shot.iterations,
+    })
 }
 
 /// One cell of a grid of step lengths and times: the solved swing, or why there is none.
@@ -213,18 +124,11 @@ pub fn ballistic_grid(
     for &length in lengths {
         step_half_angle(walker, length)?;
     }
-    let mut cells = Vec::with_capacity(lengths.len() * times.len());
-    for &length in lengths {
-        let mut last: Option<[f64; 2]> = None;
-        for &time in times {
-            let from_last = last.map(|w| solve(walker, length, time, Some(w), options));
-            let step = match from_last {
-                Some(Ok(s)) => Ok(s),
-                _ => solve(walker, length, time, None, options),
-            };
-            last = step.as_ref().ok().map(|s| [s.start[2], s.start[3]]);
-            cells.push(BallisticCell { length, time, step: step.map_err(|e| e.to_string()) });
-        }
-    }
-    Ok(cells)
+    let cells = grid(
+        lengths,
+        times,
+        |length, time, guess| solve(walker, length, time, guess, options),
+        |s: &BallisticStep| [s.start[2], s.start[3]],
+    );
+    Ok(cells.into_iter().map(|(length, time, step)| BallisticCell { length, time, step }).collect())
 }
