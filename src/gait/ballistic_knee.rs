@@ -35,8 +35,11 @@ use crate::walkers::{MechPlant, Walker};
 /// stop at the two ends, where the knee is straight by construction.
 const KNEE_SLACK: f64 = 1e-9;
 /// First guesses of the knee's starting rate, added to the thigh's \[rad/s\]: the knee
-/// flexes after toe-off, by an amount Newton's method does not know in advance.
-const KNEE_RATE_GUESSES: [f64; 5] = [0.0, 2.0, 5.0, -2.0, 10.0];
+/// flexes after toe-off, by an amount Newton's method does not know in advance. From a knee
+/// rate of zero Newton's method finds the time-symmetric swing whose knee hyperextends in its
+/// first half (the leg straight and vertical at mid-swing, the foot touching the ground), so
+/// the flexing guesses come first.
+const KNEE_RATE_GUESSES: [f64; 5] = [5.0, 2.0, 10.0, 0.0, -2.0];
 
 /// A solved kneed swing and its checks along the way.
 #[derive(Clone, Debug, PartialEq)]
