@@ -96,8 +96,11 @@ fn a_massless_shank_leaves_the_stiff_swing() {
         "chen-kneed",
         &["slope=0", "mh=10", "mt=5", "ms=1e-7", "b2=0.5", "a2=0.1", "b1=0.2", "a1=0.2", "g=9.81"],
     );
-    let c = match build("compass", &["slope=0".into(), "mh=10".into(), "m=5".into(), "b=0.5".into(), "l=1".into()])
-        .unwrap()
+    let c = match build(
+        "compass",
+        &["slope=0".into(), "mh=10".into(), "m=5".into(), "b=0.5".into(), "l=1".into()],
+    )
+    .unwrap()
     {
         AnyWalker::Compass(c) => c,
         other => panic!("{other:?}"),
@@ -125,7 +128,11 @@ fn the_natural_swing_time_is_the_winter_legs_compound_pendulum() {
     let md = mt * ct + ms * cs;
     let by_hand = std::f64::consts::PI * (inertia / (md * g)).sqrt();
     let w = human(&[]);
-    assert!((kneed_natural_swing_time(&w) - by_hand).abs() < 1e-12, "{} vs {by_hand}", kneed_natural_swing_time(&w));
+    assert!(
+        (kneed_natural_swing_time(&w) - by_hand).abs() < 1e-12,
+        "{} vs {by_hand}",
+        kneed_natural_swing_time(&w)
+    );
     assert!((kneed_leg_length(&w) - 0.530 * h).abs() < 1e-12);
     // for point masses (chen-kneed) it is the compound pendulum of its two points
     let c = kneed("chen-kneed", &[]);

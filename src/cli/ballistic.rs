@@ -8,8 +8,8 @@ use super::grid::parse_grid;
 use super::output::{num, write_atomic};
 use super::{WalkerArgs, integrator_options};
 use ambler::gait::{
-    BallisticCell, BallisticStep, KneedCell, KneedStep, ballistic_grid, check_kneed, kneed_grid, kneed_leg_length,
-    kneed_natural_swing_time, natural_swing_time,
+    BallisticCell, BallisticStep, KneedCell, KneedStep, ballistic_grid, check_kneed, kneed_grid,
+    kneed_leg_length, kneed_natural_swing_time, natural_swing_time,
 };
 use ambler::walkers::{AnyWalker, CompassGait, MechPlant, MechWalker, Params, Walker, WalkerFile};
 use anyhow::{Result, bail};
@@ -89,7 +89,13 @@ pub fn run(a: &BallisticArgs) -> Result<()> {
     }
 }
 
-fn stiff(a: &BallisticArgs, w: &CompassGait, lengths: &[f64], times: &[f64], options: ambler::num::Options) -> Result<()> {
+fn stiff(
+    a: &BallisticArgs,
+    w: &CompassGait,
+    lengths: &[f64],
+    times: &[f64],
+    options: ambler::num::Options,
+) -> Result<()> {
     let cells = ballistic_grid(w, lengths, times, options)?;
     if let Some(path) = &a.out {
         write_atomic(path, csv(&cells).as_bytes())?;
@@ -108,7 +114,12 @@ fn stiff(a: &BallisticArgs, w: &CompassGait, lengths: &[f64], times: &[f64], opt
     } else {
         let rows: Vec<Row> = cells
             .iter()
-            .map(|c| Row { length: c.length, time: c.time, possible: c.step.as_ref().is_ok_and(|s| s.feasible()), clears: None })
+            .map(|c| Row {
+                length: c.length,
+                time: c.time,
+                possible: c.step.as_ref().is_ok_and(|s| s.feasible()),
+                clears: None,
+            })
             .collect();
         summary(&rows, lengths);
     }
@@ -118,7 +129,13 @@ fn stiff(a: &BallisticArgs, w: &CompassGait, lengths: &[f64], times: &[f64], opt
     Ok(())
 }
 
-fn kneed(a: &BallisticArgs, w: &MechPlant<6>, lengths: &[f64], times: &[f64], options: ambler::num::Options) -> Result<()> {
+fn kneed(
+    a: &BallisticArgs,
+    w: &MechPlant<6>,
+    lengths: &[f64],
+    times: &[f64],
+    options: ambler::num::Options,
+) -> Result<()> {
     check_kneed(w)?;
     let cells = kneed_grid(w, lengths, times, options)?;
     if let Some(path) = &a.out {
@@ -139,7 +156,12 @@ fn kneed(a: &BallisticArgs, w: &MechPlant<6>, lengths: &[f64], times: &[f64], op
             .iter()
             .map(|c| {
                 let ok = c.step.as_ref().ok().filter(|s| s.feasible());
-                Row { length: c.length, time: c.time, possible: ok.is_some(), clears: Some(ok.is_some_and(|s| s.clears())) }
+                Row {
+                    length: c.length,
+                    time: c.time,
+                    possible: ok.is_some(),
+                    clears: Some(ok.is_some_and(|s| s.clears())),
+                }
             })
             .collect();
         summary(&rows, lengths);
@@ -163,8 +185,17 @@ fn kneed_single(w: &MechPlant<6>, cell: &KneedCell, t_n: f64) {
         outln!("  start {:<14} {:>16}   end {:>16}", name, num(s.start[i]), num(s.end[i]));
     }
     let f = &s.min_normal_force;
-    let pushes = if f.value > 0.0 { "the ground pushes throughout" } else { "the ground would have to pull: not possible" };
-    outln!("  smallest normal force {} N at t = {} s (weight {} N): {pushes}", num(f.value), num(f.at), num(w.weight()));
+    let pushes = if f.value > 0.0 {
+        "the ground pushes throughout"
+    } else {
+        "the ground would have to pull: not possible"
+    };
+    outln!(
+        "  smallest normal force {} N at t = {} s (weight {} N): {pushes}",
+        num(f.value),
+        num(f.at),
+        num(w.weight())
+    );
     let (w0, w1) = s.knee_rates();
     let knee = if s.hyperextends() { "the knee hyperextends: not possible" } else { "the knee stays flexed" };
     outln!(
@@ -222,18 +253,32 @@ struct Row {
 fn summary(rows: &[Row], lengths: &[f64]) {
     let kneed = rows.iter().any(|r| r.clears.is_some());
     let clear_head = if kneed { format!("  {:>7}", "clear") } else { String::new() };
-    outln!("{:>12}  {:>7}  {:>14}  {:>14}{clear_head}", "length [m]", "possible", "shortest [s]", "longest [s]");
+    outln!(
+        "{:>12}  {:>7}  {:>14}  {:>14}{clear_head}",
+        "length [m]",
+        "possible",
+        "shortest [s]",
+        "longest [s]"
+    );
     for &length in lengths {
         let row: Vec<&Row> = rows.iter().filter(|c| c.length == length).collect();
         let ok: Vec<&Row> = row.iter().copied().filter(|c| c.possible).collect();
-        let (lo, hi) = ok.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| (a.min(c.time), b.max(c.time)));
+        let (lo, hi) =
+            ok.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| (a.min(c.time), b.max(c.time)));
         let show = |v: f64| if v.is_finite() { num(v) } else { "-".into() };
         let clear = if kneed {
             format!("  {:>4}/{:<3}", ok.iter().filter(|c| c.clears == Some(true)).count(), ok.len())
         } else {
             String::new()
         };
-        outln!("{:>12}  {:>4}/{:<3}  {:>14}  {:>14}{clear}", num(length), ok.len(), row.len(), show(lo), show(hi));
+        outln!(
+            "{:>12}  {:>4}/{:<3}  {:>14}  {:>14}{clear}",
+            num(length),
+            ok.len(),
+            row.len(),
+            show(lo),
+            show(hi)
+        );
     }
 }
 

@@ -88,7 +88,15 @@ pub fn solve(
     let alpha = step_half_angle(walker, length)?;
     let gamma = walker.slope();
     let w = guess.unwrap_or_else(|| linear_start_rates(walker.l, walker.b, walker.g, alpha, time));
-    let shot = shoot(walker, 0, &[gamma - alpha, gamma + alpha], &w, &[gamma + alpha, gamma - alpha], time, options)?;
+    let shot = shoot(
+        walker,
+        0,
+        &[gamma - alpha, gamma + alpha],
+        &w,
+        &[gamma + alpha, gamma - alpha],
+        time,
+        options,
+    )?;
     let mut force = Lowest::new();
     sample_swing(walker, 0, &shot.start, time, options, |t, x| {
         force.see(t, slope_components(gamma, ground_reaction(walker, 0, x)).0)

@@ -28,15 +28,15 @@ mod stability_map;
 mod stride;
 pub mod terrain;
 
+pub use ballistic::{
+    ANGLE_TOLERANCE as BALLISTIC_TOLERANCE, BallisticCell, BallisticStep, ballistic_grid, linear_start_rates,
+    natural_swing_time, solve as solve_ballistic, step_half_angle,
+};
 pub use ballistic_knee::{
     KneedCell, KneedStep, check_kneed, kneed_energy, kneed_grid, kneed_leg_length, kneed_natural_swing_time,
     solve_kneed, swing_pendulum,
 };
 pub use ballistic_shoot::{Lowest, SWING_SAMPLES, Shot, end_and_jacobian, shoot};
-pub use ballistic::{
-    ANGLE_TOLERANCE as BALLISTIC_TOLERANCE, BallisticCell, BallisticStep, ballistic_grid, linear_start_rates,
-    natural_swing_time, solve as solve_ballistic, step_half_angle,
-};
 pub use basin::{
     Attractor, Axis, BasinSpec, Cell, CellOutcome, MAX_PERIOD, basin, classify, farthest_start,
     gait_attractors, steps_to_settle,
