@@ -119,7 +119,7 @@ fn the_natural_swing_time_is_the_winter_legs_compound_pendulum() {
     // by hand from the fractions of Winter (2009) Table 4.1 at M = 70 kg, H = 1.70 m: the thigh
     // (0.100 M, c = 0.433 of 0.245 H, gyration 0.323 of it) and the leg and foot (0.061 M, c =
     // 0.606 of 0.246 H below the knee, gyration 0.416 of it) turning rigidly about the hip
-    let (m, h, g) = (70.0, 1.70, 9.81);
+    let (m, h, g): (f64, f64, f64) = (70.0, 1.70, 9.81);
     let (mt, lt) = (0.100 * m, 0.245 * h);
     let (ct, kt) = (0.433 * lt, 0.323 * lt);
     let (ms, ls) = (0.061 * m, 0.246 * h);
