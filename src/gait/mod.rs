@@ -1,6 +1,8 @@
 //! Gait analysis on any walker: the stride function, fixed points, stability.
 
 mod ballistic;
+mod ballistic_knee;
+mod ballistic_shoot;
 mod basin;
 mod bifurcation;
 mod bifurcation_diagram;
@@ -32,6 +34,11 @@ pub use ballistic::{
     ANGLE_TOLERANCE as BALLISTIC_TOLERANCE, BallisticCell, BallisticStep, ballistic_grid, linear_start_rates,
     natural_swing_time, solve as solve_ballistic, step_half_angle,
 };
+pub use ballistic_knee::{
+    KneedCell, KneedStep, check_kneed, kneed_energy, kneed_grid, kneed_leg_length, kneed_natural_swing_time,
+    solve_kneed, swing_pendulum,
+};
+pub use ballistic_shoot::{Lowest, SWING_SAMPLES, Shot, end_and_jacobian, shoot};
 pub use basin::{
     Attractor, Axis, BasinSpec, Cell, CellOutcome, MAX_PERIOD, basin, classify, farthest_start,
     gait_attractors, steps_to_settle,
