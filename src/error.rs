@@ -24,8 +24,6 @@ pub enum AmblerError {
         crate::io::shortest(*.value), crate::io::shortest(f64::MIN_POSITIVE)
     )]
     Subnormal { name: String, value: f64 },
-    #[error("inconsistent parameters: {message}")]
-    Inconsistent { message: String },
     #[error("inconsistent parameters: l = {l} must equal a + b = {a} + {b} = {}", .a + .b)]
     LegLengthMismatch { l: f64, a: f64, b: f64 },
     #[error(
@@ -83,6 +81,8 @@ pub enum AmblerError {
     Terrain(#[from] crate::gait::TerrainError),
     #[error("design search: {0}")]
     Design(#[from] crate::design::DesignError),
+    #[error("inconsistent parameters: {0}")]
+    Ballistic(#[from] crate::gait::BallisticError),
     #[error("inconsistent parameters: {0}")]
     FixedStride(#[from] crate::gait::FixedStrideError),
     #[error("inconsistent parameters: {0}")]

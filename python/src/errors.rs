@@ -54,7 +54,11 @@ pub fn from_ambler(e: AmblerError) -> PyErr {
         | NotAnAngle { .. }
         | NotAnInteger { .. }
         | Subnormal { .. }
-        | Inconsistent { .. }
+        | Ballistic(_)
+        | FixedStride(_)
+        | Tree(_)
+        | Massless { .. }
+        | PassiveStepOutOfRange { .. }
         | LegLengthMismatch { .. }
         | ExclusiveParameters { .. }
         | ActuatorNotTaken { .. }

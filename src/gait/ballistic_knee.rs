@@ -23,9 +23,10 @@
 //! foot's clearance is its lowest height above the ground over the middle half of the swing,
 //! `T/4 <= t <= 3T/4` (at the two ends it is on the ground by construction).
 
+use super::BallisticError;
 use super::ballistic::linear_start_rates;
 use super::ballistic_shoot::{Lowest, check_time, grid, half_angle, sample_swing, shoot};
-use crate::error::{AmblerError, Result};
+use crate::error::Result;
 use crate::hybrid::HybridModel;
 use crate::mech;
 use crate::num::Options;
@@ -99,12 +100,7 @@ pub fn check_kneed(walker: &MechPlant<6>) -> Result<()> {
         None
     };
     match why {
-        Some(w) => Err(AmblerError::Inconsistent {
-            message: format!(
-                "ballistic walking with a knee takes a kneed walker file with point feet, no torso and a knee that locks straight; '{}' is not one: {w}",
-                walker.name()
-            ),
-        }),
+        Some(reason) => Err(BallisticError::NotKneed { model: walker.name().into(), reason }.into()),
         None => Ok(()),
     }
 }

@@ -6,6 +6,7 @@
 //! matrix `Phi(T)` of the variational equations `Phi' = Df(x) Phi`, integrated with the state
 //! (`hybrid::ModeFlow`).
 
+use super::BallisticError;
 use crate::error::{AmblerError, Result};
 use crate::hybrid::{HybridModel, ModeFlow};
 use crate::num::{Options, integrate};
@@ -137,23 +138,14 @@ impl Default for Lowest {
 /// step of length `length`, `asin(L / (2 l))`, with legs of length `l`.
 pub fn half_angle(leg: f64, length: f64) -> Result<f64> {
     if !(length > 0.0 && length < 2.0 * leg) {
-        return Err(AmblerError::Inconsistent {
-            message: format!(
-                "step length {length} m is outside (0, {}) m, the reach of legs of length {leg} m",
-                2.0 * leg
-            ),
-        });
+        return Err(BallisticError::Length { length, leg }.into());
     }
     Ok((length / (2.0 * leg)).asin())
 }
 
 /// A positive, finite step time, or an error naming it.
 pub fn check_time(time: f64) -> Result<()> {
-    if time > 0.0 && time.is_finite() {
-        Ok(())
-    } else {
-        Err(AmblerError::Inconsistent { message: format!("step time {time} s must be positive") })
-    }
+    if time > 0.0 && time.is_finite() { Ok(()) } else { Err(BallisticError::Time { time }.into()) }
 }
 
 /// Solve every `(length, time)` pair, lengths outer; each cell starts Newton's method from the

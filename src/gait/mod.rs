@@ -1,6 +1,7 @@
 //! Gait analysis on any walker: the stride function, fixed points, stability.
 
 mod ballistic;
+mod ballistic_error;
 mod ballistic_knee;
 mod ballistic_shoot;
 mod basin;
@@ -34,6 +35,7 @@ pub use ballistic::{
     ANGLE_TOLERANCE as BALLISTIC_TOLERANCE, BallisticCell, BallisticStep, ballistic_grid, linear_start_rates,
     natural_swing_time, solve as solve_ballistic, step_half_angle,
 };
+pub use ballistic_error::BallisticError;
 pub use ballistic_knee::{
     KneedCell, KneedStep, check_kneed, kneed_energy, kneed_grid, kneed_leg_length, kneed_natural_swing_time,
     solve_kneed, swing_pendulum,
