@@ -25,7 +25,7 @@
 
 use super::BallisticError;
 use super::ballistic::linear_start_rates;
-use super::ballistic_shoot::{Lowest, check_time, grid, half_angle, sample_swing, shoot};
+use super::ballistic_shoot::{Lowest, Shot, check_time, grid, half_angle, sample_swing, shoot};
 use crate::error::Result;
 use crate::hybrid::HybridModel;
 use crate::mech;
@@ -144,8 +144,12 @@ fn first_guesses(walker: &MechPlant<6>, alpha: f64, time: f64) -> Vec<[f64; 3]> 
     KNEE_RATE_GUESSES.iter().map(|k| [w_st, w_sw, w_sw + k]).collect()
 }
 
-/// Solve the kneed swing from `length` \[m\] and `time` \[s\], from `guess` (the three starting
-/// rates) or from the first guesses in turn until one converges.
+/// Solve the kneed swing from `length` \[m\] and `time` \[s\]: from `guess` (the three starting
+/// rates, as a grid's row continues) and then from each first guess in turn, keeping the
+/// first swing that is possible ([`KneedStep::feasible`]). The problem has several solutions,
+/// so a converged swing that is not possible does not end the search; when no guess gives a
+/// possible one, the first converged swing is returned (with its failed checks), and when
+/// none converges, the last failure.
 pub fn solve_kneed(
     walker: &MechPlant<6>,
     length: f64,
@@ -159,24 +163,34 @@ pub fn solve_kneed(
     let gamma = walker.slope();
     let angles = [gamma - alpha, gamma + alpha, gamma + alpha];
     let target = [gamma + alpha, gamma - alpha, gamma - alpha];
-    let guesses = match guess {
-        Some(g) => vec![g],
-        None => first_guesses(walker, alpha, time),
-    };
     let mut last_err = None;
-    let mut shot = None;
-    for g in guesses {
-        match shoot(walker, 0, &angles, &g, &target, time, options) {
+    let mut first_converged = None;
+    for g in guess.into_iter().chain(first_guesses(walker, alpha, time)) {
+        let step = shoot(walker, 0, &angles, &g, &target, time, options)
+            .and_then(|shot| checked_step(walker, length, time, &shot, options));
+        match step {
+            Ok(s) if s.feasible() => return Ok(s),
             Ok(s) => {
-                shot = Some(s);
-                break;
+                first_converged.get_or_insert(s);
             }
             Err(e) => last_err = Some(e),
         }
     }
-    let Some(shot) = shot else {
-        return Err(last_err.expect("at least one guess was tried"));
-    };
+    match first_converged {
+        Some(s) => Ok(s),
+        None => Err(last_err.expect("at least one guess was tried")),
+    }
+}
+
+/// The checks along a solved swing: the normal force, the knee's flexion and the swing
+/// foot's clearance.
+fn checked_step(
+    walker: &MechPlant<6>,
+    length: f64,
+    time: f64,
+    shot: &Shot<6>,
+    options: Options,
+) -> Result<KneedStep> {
     let (mut force, mut knee, mut clearance) = (Lowest::new(), Lowest::new(), Lowest::new());
     let mut max_knee = f64::NEG_INFINITY;
     sample_swing(walker, 0, &shot.start, time, options, |t, x| {
