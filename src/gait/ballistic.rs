@@ -75,9 +75,23 @@ pub fn linear_start_rates(l: f64, b: f64, g: f64, alpha: f64, time: f64) -> [f64
     [lam * big_b, cc * lam * big_b + om * e]
 }
 
-/// Solve the swing from `length` \[m\] and `time` \[s\], from `guess` (the starting rates) or the
-/// small-angle closed form.
+/// Solve the swing from `length` \[m\] and `time` \[s\], from `guess` (the starting rates) and,
+/// when there is none or it fails, from the small-angle closed form.
 pub fn solve(
+    walker: &CompassGait,
+    length: f64,
+    time: f64,
+    guess: Option<[f64; 2]>,
+    options: Options,
+) -> Result<BallisticStep> {
+    match solve_from(walker, length, time, guess, options) {
+        Err(_) if guess.is_some() => solve_from(walker, length, time, None, options),
+        step => step,
+    }
+}
+
+/// [`solve`] from `guess` or, with none, from the small-angle closed form.
+fn solve_from(
     walker: &CompassGait,
     length: f64,
     time: f64,

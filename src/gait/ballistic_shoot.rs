@@ -148,9 +148,9 @@ pub fn check_time(time: f64) -> Result<()> {
     if time > 0.0 && time.is_finite() { Ok(()) } else { Err(BallisticError::Time { time }.into()) }
 }
 
-/// Solve every `(length, time)` pair, lengths outer; each cell starts Newton's method from the
-/// last solved cell's rates when it has one (the solutions change smoothly along a row), and
-/// from `solve`'s own first guess otherwise or when that fails.
+/// Solve every `(length, time)` pair, lengths outer; each cell is given the last solved cell's
+/// rates when it has one (the solutions change smoothly along a row), and `solve` falls back
+/// on its own first guesses when those fail.
 pub fn grid<S: Clone, G: Copy>(
     lengths: &[f64],
     times: &[f64],
@@ -161,11 +161,7 @@ pub fn grid<S: Clone, G: Copy>(
     for &length in lengths {
         let mut last: Option<G> = None;
         for &time in times {
-            let from_last = last.map(|g| solve(length, time, Some(g)));
-            let step = match from_last {
-                Some(Ok(s)) => Ok(s),
-                _ => solve(length, time, None),
-            };
+            let step = solve(length, time, last);
             last = step.as_ref().ok().map(&rates_of);
             cells.push((length, time, step.map_err(|e| e.to_string())));
         }
