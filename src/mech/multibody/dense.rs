@@ -4,30 +4,37 @@
 use super::error::MultibodyError;
 use crate::real::Real;
 
+/// `a - sum_k x_k y_k`, subtracted term by term in order.
+#[inline(always)]
+fn sub_dot<T: Real>(a: T, x: &[T], y: &[T]) -> T {
+    let mut s = a;
+    for (p, q) in x.iter().zip(y) {
+        s -= *p * *q;
+    }
+    s
+}
+
 /// Factor the symmetric positive definite `n x n` matrix `a` (row-major, lower triangle read)
-/// into `l` (lower triangle written, `a = L L^T`). A pivot that is not above `64 eps` times
-/// its diagonal entry (all of it cancelled by the rows before: a dependent row) is refused.
+/// into `l` (lower triangle written, `a = L L^T`), row by row (the Cholesky-Banachiewicz
+/// order, `L_ij = (a_ij - L_i,<j . L_j,<j) / L_jj`: every product runs over two rows' leading
+/// parts, contiguous). A pivot that is not above `64 eps` times its diagonal entry (all of it
+/// cancelled by the rows before: a dependent row) is refused.
 pub fn cholesky<T: Real>(a: &[T], l: &mut [T], n: usize, what: &'static str) -> Result<(), MultibodyError> {
-    debug_assert!(a.len() >= n * n && l.len() >= n * n);
-    for j in 0..n {
-        let mut d = a[j * n + j];
-        for k in 0..j {
-            d -= l[j * n + k] * l[j * n + k];
+    let (a, l) = (&a[..n * n], &mut l[..n * n]);
+    for i in 0..n {
+        let (done, rest) = l.split_at_mut(i * n);
+        let li = &mut rest[..n];
+        let ai = &a[i * n..i * n + n];
+        for j in 0..i {
+            let lj = &done[j * n..j * n + j + 1];
+            li[j] = sub_dot(ai[j], &li[..j], &lj[..j]) * lj[j].recip();
         }
+        let d = sub_dot(ai[i], &li[..i], &li[..i]);
         let pivot = d.re();
-        if pivot.is_nan() || pivot <= 64.0 * f64::EPSILON * a[j * n + j].re().abs() {
-            return Err(MultibodyError::NotPositiveDefinite { what, pivot: j, size: n, value: pivot });
+        if pivot.is_nan() || pivot <= 64.0 * f64::EPSILON * ai[i].re().abs() {
+            return Err(MultibodyError::NotPositiveDefinite { what, pivot: i, size: n, value: pivot });
         }
-        let djj = d.sqrt();
-        l[j * n + j] = djj;
-        let inv = djj.recip();
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= l[i * n + k] * l[j * n + k];
-            }
-            l[i * n + j] = s * inv;
-        }
+        li[i] = d.sqrt();
     }
     Ok(())
 }
@@ -40,24 +47,24 @@ pub fn cholesky_solve<T: Real>(l: &[T], b: &mut [T], n: usize) {
 
 /// Overwrite `b` with `L^-1 b` (the first half of [`cholesky_solve`]).
 pub fn forward_substitute<T: Real>(l: &[T], b: &mut [T], n: usize) {
+    let (l, b) = (&l[..n * n], &mut b[..n]);
     for i in 0..n {
-        let row = &l[i * n..i * n + i];
-        let mut s = b[i];
-        for (lk, bk) in row.iter().zip(&b[..i]) {
-            s -= *lk * *bk;
-        }
-        b[i] = s / l[i * n + i];
+        let row = &l[i * n..i * n + i + 1];
+        let (before, rest) = b.split_at_mut(i);
+        rest[0] = sub_dot(rest[0], &row[..i], before) / row[i];
     }
 }
 
 /// Overwrite `b` with `L^-T b` (the second half of [`cholesky_solve`]).
 pub fn back_substitute<T: Real>(l: &[T], b: &mut [T], n: usize) {
+    let (l, b) = (&l[..n * n], &mut b[..n]);
     for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= l[k * n + i] * b[k];
+        let (head, after) = b.split_at_mut(i + 1);
+        let mut s = head[i];
+        for (lk, bk) in l.get((i + 1) * n + i..).unwrap_or(&[]).iter().step_by(n).zip(after.iter()) {
+            s -= *lk * *bk;
         }
-        b[i] = s / l[i * n + i];
+        head[i] = s / l[i * n + i];
     }
 }
 

@@ -86,6 +86,7 @@ mod planar;
 mod projection;
 mod rnea;
 pub mod spatial;
+mod tree_factor;
 
 pub use aba::forward_dynamics;
 pub use compliant::{ContactSphere, GroundContact, GroundContactError, SphereContact, compliant_forces};

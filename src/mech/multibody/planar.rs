@@ -21,11 +21,12 @@
 //! of the contact's material point `v + w z x p` per column, and `J' v` its acceleration at
 //! `q'' = 0`; the multipliers are solved as in [`super::constrained_dynamics`].
 
-use super::contact::{Constraint, constraint_response, schur_solve};
+use super::contact::Constraint;
 use super::dense::{cholesky, cholesky_solve};
 use super::error::{MultibodyError, check_len};
 use super::joint::JointKind;
 use super::model::{ContactRows, Model};
+use super::tree_factor::{NONE, ltl_factor, ltl_solve, ltl_solve_transposed, ltl_solve_transposed_on_path};
 use crate::mech::trig::sin_cos_f64;
 
 /// A planar twist `(w; x, y)` or wrench `(n; x, y)`.
@@ -125,6 +126,8 @@ pub struct PlanarTree {
     nq: usize,
     nv: usize,
     max_rows: usize,
+    /// Each velocity coordinate's parent on the path to the root ([`NONE`] at a root's first).
+    dof_parent: Vec<usize>,
 }
 
 impl PlanarTree {
@@ -149,6 +152,7 @@ impl PlanarTree {
             nq: model.nq,
             nv: model.nv,
             max_rows: model.contacts.iter().map(|k| k.rows.count()).sum::<usize>() + model.nv,
+            dof_parent: vec![NONE; model.nv],
         };
         if model.gravity[2] != 0.0 {
             return None;
@@ -189,6 +193,16 @@ impl PlanarTree {
                 normal: [k.normal[0], k.normal[1]],
             });
         }
+        for i in 0..nb {
+            let vs = t.v_start[i];
+            for l in 0..t.ncols(i) {
+                t.dof_parent[vs + l] = match (l, t.parent[i]) {
+                    (0, None) => NONE,
+                    (0, Some(p)) => t.v_start[p] + t.ncols(p) - 1,
+                    _ => vs + l - 1,
+                };
+            }
+        }
         Some(t)
     }
 
@@ -227,6 +241,22 @@ pub struct PlanarData {
     linv_jt: Vec<f64>,
     schur: Vec<f64>,
     schur_chol: Vec<f64>,
+    /// The locked coordinates eliminated: each row's locked coordinate ([`NONE`] for a contact
+    /// row) or its contact's body, the free coordinates, their indices and parents among
+    /// themselves, and `M`, `H`'s diagonal, `tau - C v - g`, the contact rows, their paths'
+    /// tips and their multipliers on those.
+    row_lock: Vec<usize>,
+    row_body: Vec<usize>,
+    locked: Vec<bool>,
+    free: Vec<usize>,
+    free_index: Vec<usize>,
+    free_parent: Vec<usize>,
+    mass_free: Vec<f64>,
+    diag: Vec<f64>,
+    qdd_free: Vec<f64>,
+    jac_free: Vec<f64>,
+    tips: Vec<usize>,
+    lambda_free: Vec<f64>,
 }
 
 impl PlanarData {
@@ -252,6 +282,18 @@ impl PlanarData {
             linv_jt: vec![0.0; r * nv],
             schur: vec![0.0; r * r],
             schur_chol: vec![0.0; r * r],
+            row_lock: vec![NONE; r],
+            row_body: vec![NONE; r],
+            locked: vec![false; nv],
+            free: Vec::with_capacity(nv),
+            free_index: vec![NONE; nv],
+            free_parent: vec![NONE; nv],
+            mass_free: vec![0.0; nv * nv],
+            diag: vec![0.0; nv],
+            qdd_free: vec![0.0; nv],
+            jac_free: vec![0.0; r * nv],
+            tips: vec![NONE; r],
+            lambda_free: vec![0.0; r],
         }
     }
 }
@@ -399,6 +441,8 @@ fn constraint_rows(
             Constraint::Lock(v) => {
                 d.jac[row * nv + v] = 1.0;
                 d.jdot_v[row] = 0.0;
+                d.row_lock[row] = v;
+                d.row_body[row] = NONE;
                 row += 1;
                 continue;
             }
@@ -432,10 +476,14 @@ fn constraint_rows(
         }
         if normal_only {
             d.jdot_v[row] = n[0] * acc[0] + n[1] * acc[1];
+            d.row_lock[row] = NONE;
+            d.row_body[row] = b;
             row += 1;
         } else {
             d.jdot_v[row] = acc[0];
             d.jdot_v[row + 1] = acc[1];
+            d.row_lock[row..row + 2].fill(NONE);
+            d.row_body[row..row + 2].fill(b);
             row += 2;
         }
     }
@@ -446,6 +494,15 @@ fn constraint_rows(
 /// of `constraints`: a contact's world x and y force on the body, a normal row's force, a
 /// lock's generalized force) at `(q, v)` under `tau`. The constraint rows must be
 /// independent.
+///
+/// A lock's row is the unit row of its coordinate, so the locked coordinates are eliminated
+/// rather than solved for: `M`, `tau - C v - g` and the contact rows are taken on the free
+/// coordinates `f` (a tree still, each free coordinate's parent its nearest free ancestor),
+/// `M_ff q_f'' = tau_f - b_f + J_f^T l` is solved with `J_f q_f'' = -J' v`, and each lock's
+/// multiplier is the force that holds its coordinate, `l_k = (M q'' + C v + g - tau - J^T l)_k`.
+/// `M_ff = L^T L` is factored from the leaves in ([`super::tree_factor`]), so `W = L^-T J_f^T`
+/// keeps each contact row on its body's path, `J M^-1 J^T = W^T W` sums over the paths' common
+/// part, and `M^-1 J^T l = L^-1 (W l)`.
 pub fn planar_constrained_dynamics<'a>(
     tree: &PlanarTree,
     d: &'a mut PlanarData,
@@ -459,30 +516,126 @@ pub fn planar_constrained_dynamics<'a>(
     check_len("tau", tau, tree.nv)?;
     let nv = tree.nv;
     dynamics_terms(tree, d, q, v);
-    cholesky(&d.mass, &mut d.chol, nv, "mass matrix")?;
     let m = constraint_rows(tree, d, constraints)?;
-    for r in 0..nv {
-        d.qdd[r] = tau[r] - d.bias[r];
-    }
-    cholesky_solve(&d.chol, &mut d.qdd, nv);
+    const WHAT: &str = "constraint matrix J M^-1 J^T";
+    d.locked.fill(false);
     for r in 0..m {
-        let row = &d.jac[r * nv..(r + 1) * nv];
-        d.lambda[r] = -d.jdot_v[r] - row.iter().zip(&d.qdd).map(|(a, b)| a * b).sum::<f64>();
+        let k = d.row_lock[r];
+        if k != NONE {
+            if d.locked[k] {
+                // the same unit row twice: J M^-1 J^T is singular
+                return Err(MultibodyError::NotPositiveDefinite {
+                    what: WHAT,
+                    pivot: r,
+                    size: m,
+                    value: 0.0,
+                });
+            }
+            d.locked[k] = true;
+        }
     }
-    schur_solve(
-        nv,
-        m,
-        &d.chol,
-        &d.jac,
-        &mut d.linv_jt,
-        &mut d.schur,
-        &mut d.schur_chol,
-        &mut d.lambda,
-        "constraint matrix J M^-1 J^T",
-    )?;
-    constraint_response(nv, &d.chol, &d.linv_jt, &d.lambda[..m], &mut d.tmp);
-    for (a, x) in d.qdd.iter_mut().zip(&d.tmp) {
-        *a += *x;
+    d.free.clear();
+    d.free.extend((0..nv).filter(|&k| !d.locked[k]));
+    let nf = d.free.len();
+    // the nearest free coordinate at or above each coordinate
+    let nearest_free = |d: &PlanarData, mut k: usize| {
+        while k != NONE && d.locked[k] {
+            k = tree.dof_parent[k];
+        }
+        if k == NONE { NONE } else { d.free_index[k] }
+    };
+    for (a, &i) in d.free.iter().enumerate() {
+        d.free_index[i] = a;
+    }
+    for a in 0..nf {
+        let p = nearest_free(d, tree.dof_parent[d.free[a]]);
+        d.free_parent[a] = p;
+    }
+    for (a, &i) in d.free.iter().enumerate() {
+        let (row, out) = (&d.mass[i * nv..(i + 1) * nv], &mut d.mass_free[a * nf..(a + 1) * nf]);
+        for (o, &j) in out.iter_mut().zip(&d.free) {
+            *o = row[j];
+        }
+        d.qdd_free[a] = tau[i] - d.bias[i];
+    }
+    let parent = &d.free_parent[..nf];
+    ltl_factor(&mut d.mass_free, &mut d.diag, nf, parent, "mass matrix")?;
+    let l = &d.mass_free[..nf * nf];
+    ltl_solve_transposed(l, &mut d.qdd_free, nf, parent);
+    ltl_solve(l, &mut d.qdd_free, nf, parent);
+    // the contact rows on the free coordinates, each with W_r = L^-T J_r^T on its path
+    let mut mc = 0;
+    for r in 0..m {
+        if d.row_lock[r] != NONE {
+            continue;
+        }
+        let b = d.row_body[r];
+        let tip = nearest_free(d, tree.v_start[b] + tree.ncols(b) - 1);
+        let row = &d.jac[r * nv..(r + 1) * nv];
+        let out = &mut d.jac_free[mc * nf..(mc + 1) * nf];
+        for (o, &j) in out.iter_mut().zip(&d.free) {
+            *o = row[j];
+        }
+        d.lambda_free[mc] = -d.jdot_v[r] - out.iter().zip(&d.qdd_free[..nf]).map(|(a, b)| a * b).sum::<f64>();
+        let w = &mut d.linv_jt[mc * nf..(mc + 1) * nf];
+        w.copy_from_slice(out);
+        if tip != NONE {
+            ltl_solve_transposed_on_path(l, w, nf, parent, tip);
+        }
+        d.tips[mc] = tip;
+        mc += 1;
+    }
+    for r in 0..mc {
+        for s in 0..=r {
+            let (wr, ws) = (&d.linv_jt[r * nf..(r + 1) * nf], &d.linv_jt[s * nf..(s + 1) * nf]);
+            let mut a = 0.0;
+            let mut k = d.tips[r];
+            while k != NONE {
+                a += wr[k] * ws[k];
+                k = parent[k];
+            }
+            d.schur[r * mc + s] = a;
+            d.schur[s * mc + r] = a;
+        }
+    }
+    cholesky(&d.schur[..mc * mc], &mut d.schur_chol[..mc * mc], mc, WHAT)?;
+    cholesky_solve(&d.schur_chol[..mc * mc], &mut d.lambda_free[..mc], mc);
+    // q'' = M^-1 (tau - b) + L^-1 (W l)
+    d.tmp[..nf].fill(0.0);
+    for (r, lr) in d.lambda_free[..mc].iter().enumerate() {
+        for (x, w) in d.tmp[..nf].iter_mut().zip(&d.linv_jt[r * nf..(r + 1) * nf]) {
+            *x += w * lr;
+        }
+    }
+    ltl_solve(l, &mut d.tmp, nf, parent);
+    d.qdd.fill(0.0);
+    for (a, &i) in d.free.iter().enumerate() {
+        d.qdd[i] = d.qdd_free[a] + d.tmp[a];
+    }
+    // the multipliers in the constraints' order: the contacts' from the solve, the locks'
+    // from their coordinates' balance
+    let mut c = 0;
+    for r in 0..m {
+        if d.row_lock[r] == NONE {
+            d.lambda[r] = d.lambda_free[c];
+            c += 1;
+        }
+    }
+    for r in 0..m {
+        let k = d.row_lock[r];
+        if k == NONE {
+            continue;
+        }
+        let mut f = d.bias[k] - tau[k];
+        for (mkj, a) in d.mass[k * nv..(k + 1) * nv].iter().zip(&d.qdd) {
+            f += mkj * a;
+        }
+        for s in 0..m {
+            if d.row_lock[s] == NONE {
+                f -= d.jac[s * nv + k] * d.lambda[s];
+            }
+        }
+        d.lambda[r] = f;
     }
     Ok((&d.qdd, &d.lambda[..m]))
 }
