@@ -129,8 +129,9 @@ fn issue_14_simulate_bad_input_and_the_moved_verb() {
     let out = dir.join("sim.csv");
     let (t, o) = (trial(), out.to_str().unwrap().to_string());
     let t = t.to_str().unwrap();
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         (&["--track", "lqr"], "--track 'lqr': choose none or pd"),
+        (&["--integrator", "rk4"], "--integrator 'rk4': choose dop853 or ros34pw2"),
         (&["--track", "pd", "--kp", "-5"], "--kp -5 is outside its valid range [0, 1e7]"),
         (&["--kd", "3"], "--kp and --kd set the feedback"),
         (&["--stride", "40"], "--stride 40: "),

@@ -30,6 +30,7 @@ def human_simulate(
     gravity: float | None = None,
     stride: int = 1,
     tol: float = 1e-8,
+    integrator: str = "dop853",
 ) -> dict[str, Any]: ...
 def seven_link(
     trial: str,

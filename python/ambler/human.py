@@ -129,14 +129,15 @@ def human_simulate(
     gravity: float | None = None,
     stride: int = 1,
     tol: float = 1e-8,
+    integrator: str = "dop853",
 ) -> HumanSimulation:
     """The nine-segment model driven by its inverse-dynamics moments through one gait cycle of
     a C3D trial, as ``ambler human simulate FILE`` with the same options: ``track`` (``"none"``,
     open loop, or ``"pd"`` with gains ``kp`` [N m/rad], default 3000, and ``kd`` [N m s/rad],
     default 100), ``moments`` (``"plates"`` or ``"kinematic"``), ``gravity`` [m/s^2] (default
-    the body file's), ``stride`` (the gait cycle, 0 the first), ``tol`` (dop853's tolerance, in
-    [1e-14, 1e-2]). Bad options raise :class:`ParameterError`, an unreadable trial
-    :class:`TrialFileError`."""
+    the body file's), ``stride`` (the gait cycle, 0 the first), ``tol`` (the integrator's
+    tolerance, in [1e-14, 1e-2]), ``integrator`` (``"dop853"`` or ``"ros34pw2"``). Bad options
+    raise :class:`ParameterError`, an unreadable trial :class:`TrialFileError`."""
     return HumanSimulation(
         _ambler.human_simulate(
             os.fspath(file),
@@ -148,6 +149,7 @@ def human_simulate(
             None if gravity is None else float(gravity),
             int(stride),
             float(tol),
+            integrator,
         )
     )
 

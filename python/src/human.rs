@@ -117,7 +117,8 @@ fn stats<'py>(py: Python<'py>, s: &ambler::num::Stats) -> PyResult<Bound<'py, Py
 /// phase of every frame and the columns of `--out FILE.csv`.
 #[pyfunction]
 #[pyo3(signature = (file, body = None, track = "none".to_string(), kp = None, kd = None,
-                    moments = "plates".to_string(), gravity = None, stride = 1, tol = 1e-8))]
+                    moments = "plates".to_string(), gravity = None, stride = 1, tol = 1e-8,
+                    integrator = "dop853".to_string()))]
 #[allow(clippy::too_many_arguments)]
 pub fn human_simulate<'py>(
     py: Python<'py>,
@@ -130,8 +131,9 @@ pub fn human_simulate<'py>(
     gravity: Option<f64>,
     stride: usize,
     tol: f64,
+    integrator: String,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let request = SimulateRequest { file, body, track, kp, kd, moments, gravity, stride, tol };
+    let request = SimulateRequest { file, body, track, kp, kd, moments, gravity, stride, tol, integrator };
     let run = py.detach(|| simulate_trial(&request)).map_err(from_human)?;
     let sim = &run.sim;
     let d = PyDict::new(py);

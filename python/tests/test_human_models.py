@@ -28,7 +28,7 @@ def same(text, value):
     return (math.isnan(x) and math.isnan(value)) or x == value
 
 
-@pytest.mark.parametrize("args", [{}, {"track": "pd"}])
+@pytest.mark.parametrize("args", [{}, {"track": "pd"}, {"track": "pd", "integrator": "ros34pw2", "tol": 1e-4}])
 def test_human_simulate_is_the_command_lines(ambler_cli, tmp_path, args):
     s = ambler.human_simulate(C3D, **args)
     out = tmp_path / "sim.csv"
@@ -113,6 +113,7 @@ def test_seven_link_stride_carries_the_weight():
         (lambda: ambler.human_simulate(C3D, gravity=-2), r"gravity = -2 is outside its valid range \[0, 100\]"),
         (lambda: ambler.human_simulate(C3D, tol=0), r"--tol 0 is outside its valid range \[1e-14, 1e-2\]"),
         (lambda: ambler.human_simulate(C3D, moments="both"), "--moments 'both': choose plates or kinematic"),
+        (lambda: ambler.human_simulate(C3D, integrator="rk4"), "--integrator 'rk4': choose dop853 or ros34pw2"),
         (lambda: ambler.seven_link(C3D, dt=0, integrator="euler"), "--dt 0 is out of range"),
         (lambda: ambler.seven_link(C3D, integrator="rk45"), "unknown integrator 'rk45'"),
         (lambda: ambler.seven_link(C3D, strides=0), "--strides 0 is out of range"),

@@ -37,9 +37,13 @@ pub struct HumanSimulateArgs {
     /// Which gait cycle of the trial (0 the first), right foot strike to right foot strike.
     #[arg(long, default_value_t = 1)]
     pub stride: usize,
-    /// Tolerance (relative and absolute) of dop853, in [1e-14, 1e-2].
+    /// Tolerance (relative and absolute) of the integrator, in [1e-14, 1e-2].
     #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     pub tol: f64,
+    /// The integrator: dop853 (explicit, order 8) or ros34pw2 (a Rosenbrock-W method, L-stable,
+    /// order 3: for the stiff tracked model at loose tolerances).
+    #[arg(long, default_value = "dop853")]
+    pub integrator: String,
     /// Write every frame (coordinates simulated and measured, moments, ground forces) here (CSV).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -66,6 +70,7 @@ impl HumanSimulateArgs {
             gravity: self.gravity,
             stride: self.stride,
             tol: self.tol,
+            integrator: self.integrator.clone(),
         }
     }
 }

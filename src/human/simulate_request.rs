@@ -10,7 +10,7 @@ use crate::human::error::{Result, bad_option};
 use crate::human::inverse::whole_body_inverse;
 use crate::human::nine_segment::NineSegment;
 use crate::human::simulate::{
-    DRIVEN, DRIVEN_NAMES, Moments, Simulation, SimulationSettings, Tracking, simulate,
+    DRIVEN, DRIVEN_NAMES, Moments, Simulation, SimulationSettings, Stepper, Tracking, simulate,
 };
 use crate::human::trial_motion::{TrialMotion, default_settings, trial_motion};
 use std::path::PathBuf;
@@ -42,6 +42,8 @@ pub struct SimulateRequest {
     pub stride: usize,
     /// Tolerance (relative and absolute) of the integrator, in \[1e-14, 1e-2\].
     pub tol: f64,
+    /// The integrator: `dop853` or `ros34pw2` ([`Stepper`]).
+    pub integrator: String,
 }
 
 impl SimulateRequest {
@@ -58,6 +60,7 @@ impl SimulateRequest {
             gravity: None,
             stride: 1,
             tol: 1e-8,
+            integrator: "dop853".into(),
         }
     }
 
@@ -100,10 +103,22 @@ impl SimulateRequest {
         }
     }
 
+    /// The integrator the request asks for.
+    pub fn stepper(&self) -> Result<Stepper> {
+        match self.integrator.as_str() {
+            "dop853" => Ok(Stepper::Dop853),
+            "ros34pw2" => Ok(Stepper::Ros34pw2),
+            other => {
+                Err(bad_option("--integrator", format!("--integrator '{other}': choose dop853 or ros34pw2")))
+            }
+        }
+    }
+
     /// Every option checked, before any file is read.
     pub fn settings(&self) -> Result<SimulationSettings> {
         let tracking = self.tracking()?;
         let moments = self.moments()?;
+        let stepper = self.stepper()?;
         if !(self.tol.is_finite() && (1e-14..=1e-2).contains(&self.tol)) {
             return Err(bad_option(
                 "--tol",
@@ -114,6 +129,7 @@ impl SimulateRequest {
             moments,
             stride: self.stride,
             tol: self.tol,
+            stepper,
             ..SimulationSettings::new(tracking)
         })
     }
