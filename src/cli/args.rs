@@ -163,8 +163,9 @@ pub struct SimulateArgs {
     /// Sampling interval of the time series, in the walker's time unit.
     #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
     pub sample_dt: f64,
-    /// Draw the angles, phase portrait, hip path and ground reaction: a .svg/.png file (the
-    /// angles) or a folder (all of them, as SVG and PNG).
+    /// Draw the angles, phase portrait, hip path and ground reaction (and a 3-D walker's hip
+    /// sway and yaw and roll): a .svg/.png file (the angles) or a folder (all of them, as SVG
+    /// and PNG).
     #[arg(long)]
     pub plot: Option<PathBuf>,
 }

@@ -8,12 +8,20 @@ use ambler::gait::{Gait, find_gaits, gait_label, spectral_radius};
 use ambler::hybrid::{simulate, switch_names};
 use ambler::num::Options;
 use ambler::plots::{
-    continuation_figure, grf_figure, hip_path_figure, multiplier_figure, timeline, walker_animation,
+    continuation_figure, grf_figure, hip_path_figure, hip_sway_figure, multiplier_figure, timeline,
+    walker_animation, yaw_roll_figure,
 };
 use ambler::viz::{Report, Section, html_escape, table_html};
 use ambler::walkers::{ParamKind, Walker, model_info};
 use ambler::with_walker;
 use anyhow::{Context, Result, bail};
+
+/// What the walking section of a 3-D walker shows beyond a planar one's.
+const WALK_3D: &str = "<p>The walk in the world: each step's state describes the swing leg on the right, \
+     and every other step is mirrored back, so the feet alternate sides. The animation shows the walker \
+     from the side and, beside it, from behind looking down the slope, with the hip's path over the last \
+     two steps; the figures give the hip's lateral sway against the distance walked (McGeer 1991, Fig. 5, \
+     upper right panel) and the yaw and roll of the hips against time.</p>";
 
 pub fn run(a: &ReportArgs) -> Result<()> {
     if super::gait_report::is_gait_file(&a.model) {
@@ -58,20 +66,25 @@ fn write<const N: usize, W: Walker<N>>(w: &W, a: &ReportArgs) -> Result<()> {
         let tl = timeline(w, &traj);
         let hip = hip_path_figure(w, &tl);
         let grf = grf_figure(w, &tl);
-        report = report.section(
-            Section::new(
-                format!("{} walking", ambler::gait::the_gait_capitalised(&gait.name)),
-                format!(
-                    "<p>{} steps from the fixed point, one {} of walking per second of playback. Outcome: {}.</p>",
-                    a.steps,
-                    html_escape(w.units().time),
-                    html_escape(&traj.outcome.to_string())
-                ),
-            )
-            .animation(walker_animation(w, &tl, fps))
-            .image(hip.title.clone(), hip.to_svg())
-            .image(grf.title.clone(), grf.to_svg()),
-        );
+        let mut walking = Section::new(
+            format!("{} walking", ambler::gait::the_gait_capitalised(&gait.name)),
+            format!(
+                "<p>{} steps from the fixed point, one {} of walking per second of playback. Outcome: {}.</p>{}",
+                a.steps,
+                html_escape(w.units().time),
+                html_escape(&traj.outcome.to_string()),
+                if tl.walk3d.is_some() { WALK_3D } else { "" }
+            ),
+        )
+        .animation(walker_animation(w, &tl, fps))
+        .image(hip.title.clone(), hip.to_svg())
+        .image(grf.title.clone(), grf.to_svg());
+        if let Some(walk) = &tl.walk3d {
+            for fig in [hip_sway_figure(w, walk), yaw_roll_figure(w, walk)] {
+                walking = walking.image(fig.title.clone(), fig.to_svg());
+            }
+        }
+        report = report.section(walking);
     }
     if let Some(section) = slope_sweep_section(w, options) {
         report = report.section(section);

@@ -12,7 +12,9 @@ use ambler::gait::collision_loss;
 use ambler::hybrid::{Sample, StepRecord, Trajectory, simulate, simulate_streaming, switch_loss};
 use ambler::io::{StagedFile, create_staged};
 use ambler::num::Options;
-use ambler::plots::{angles_figure, grf_figure, hip_path_figure, phase_figure, timeline};
+use ambler::plots::{
+    angles_figure, grf_figure, hip_path_figure, hip_sway_figure, phase_figure, timeline, yaw_roll_figure,
+};
 use ambler::walkers::{AnyWalker, Walker};
 use ambler::with_walker;
 use anyhow::{Context, Result, bail};
@@ -322,15 +324,17 @@ fn report<const N: usize, W: Walker<N>>(w: &W, options: Options, a: &SimulateArg
             traj.outcome = outcome.clone();
             traj.final_state = final_state;
             let tl = timeline(w, &traj);
-            write_figures(
-                target,
-                &[
-                    ("angles".into(), angles_figure(w, &tl)),
-                    ("phase".into(), phase_figure(w, &tl)),
-                    ("hip-path".into(), hip_path_figure(w, &tl)),
-                    ("ground-reaction".into(), grf_figure(w, &tl)),
-                ],
-            )?
+            let mut figs = vec![
+                ("angles".into(), angles_figure(w, &tl)),
+                ("phase".into(), phase_figure(w, &tl)),
+                ("hip-path".into(), hip_path_figure(w, &tl)),
+                ("ground-reaction".into(), grf_figure(w, &tl)),
+            ];
+            if let Some(walk) = &tl.walk3d {
+                figs.push(("hip-sway".into(), hip_sway_figure(w, walk)));
+                figs.push(("yaw-roll".into(), yaw_roll_figure(w, walk)));
+            }
+            write_figures(target, &figs)?
         }
         _ => Vec::new(),
     };

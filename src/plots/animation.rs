@@ -1,20 +1,25 @@
 //! The walker walking on its slope, to scale.
 
+use super::animation3d::walker_animation_3d;
 use super::timeline::Timeline;
 use crate::viz::{Animation, Shape};
 use crate::walkers::Walker;
 
-/// Frames of a simulation, one per sample, in world coordinates.
+/// Frames of a simulation, one per sample, in world coordinates; a walker with a 3-D pose is
+/// drawn from the side and, beside it, from the front ([`walker_animation_3d`]).
 pub fn walker_animation<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>, fps: f64) -> Animation {
-    let mut anim = Animation::new(format!("{} walking", w.name()));
-    anim.fps = fps;
-    anim.time_unit = w.units().time.to_string();
     let (s, c) = w.slope().sin_cos();
     let first = tl.feet.first().copied().unwrap_or([0.0, 0.0]);
     let last = tl.feet.last().copied().unwrap_or([0.0, 0.0]);
     let reach = 1.5;
-    anim.ground =
-        vec![(first[0] - reach * c, first[1] + reach * s), (last[0] + reach * c, last[1] - reach * s)];
+    let ground = vec![(first[0] - reach * c, first[1] + reach * s), (last[0] + reach * c, last[1] - reach * s)];
+    if let Some(walk) = &tl.walk3d {
+        return walker_animation_3d(w, walk, ground, fps);
+    }
+    let mut anim = Animation::new(format!("{} walking", w.name()));
+    anim.fps = fps;
+    anim.time_unit = w.units().time.to_string();
+    anim.ground = ground;
     let masses = w.mass_points(&[0.0; N]).len();
     for (t, step, foot, smp) in &tl.points {
         let (joints, links) = w.pose(&smp.state);

@@ -4,6 +4,7 @@
 
 mod analysis;
 mod animation;
+mod animation3d;
 mod contour;
 mod design;
 mod eigen;
@@ -15,10 +16,13 @@ mod stability;
 mod state_figures;
 mod terrain;
 mod timeline;
+mod timeline3d;
 mod trajectory;
+mod walk3d_figures;
 
 pub use analysis::{basin_map, continuation_figure, diagram_figure, multiplier_figure};
 pub use animation::walker_animation;
+pub use animation3d::walker_animation_3d;
 pub use contour::{CONTOUR_BANDS, contour_figures, contour_map};
 pub use design::{pareto_figure, search_figure};
 pub use eigen::eigenvalue_figure;
@@ -32,4 +36,6 @@ pub use stability::{STABLE_BANDS, stability_figure};
 pub use state_figures::{diagram_figures, drawn_states, param_label, sweep_figures};
 pub use terrain::{metastable_map, mfpt_figure, survival_figure};
 pub use timeline::{Timeline, timeline};
+pub use timeline3d::{Timeline3d, axle, hip_centre, joint_at, mirror, to_world, yaw_roll};
 pub use trajectory::{angles_figure, grf_figure, hip_path_figure, phase_figure};
+pub use walk3d_figures::{hip_sway_figure, yaw_roll_figure};

@@ -1,6 +1,7 @@
 //! A simulation laid out in world time and space: each sample with its time since the start
 //! and the world position of its step's stance foot.
 
+use super::timeline3d::{Timeline3d, world_walk};
 use crate::hybrid::{Sample, Trajectory};
 use crate::walkers::Walker;
 
@@ -14,6 +15,8 @@ pub struct Timeline<const N: usize> {
     pub switches: Vec<(f64, &'static str)>,
     /// World positions of each step's stance foot (one more than the completed steps).
     pub feet: Vec<[f64; 2]>,
+    /// The walk in three dimensions, for a walker with a 3-D pose ([`Walker::pose_3d`]).
+    pub walk3d: Option<Timeline3d>,
 }
 
 /// Lay out a trajectory's samples: the contact point moves `step_length` down the slope at
@@ -38,6 +41,8 @@ pub fn timeline<const N: usize, W: Walker<N>>(w: &W, traj: &Trajectory<N>) -> Ti
             let k = (*step).min(feet.len() - 1);
             (starts[k] + smp.time, *step, feet[k], smp.clone())
         })
-        .collect();
-    Timeline { points, strikes: starts[1..].to_vec(), switches, feet }
+        .collect::<Vec<_>>();
+    let strikes = starts[1..].to_vec();
+    let walk3d = world_walk(w, traj, &points, &strikes);
+    Timeline { points, strikes, switches, feet, walk3d }
 }

@@ -13,7 +13,7 @@ use std::sync::OnceLock;
 use super::error::VizError;
 use super::palette::PALETTE;
 use super::raster::svg_to_rgba;
-use super::scene::{Animation, dims, frame_svg_with_view, frame_views};
+use super::scene::{Animation, Camera, dims, frame_svg_with_view, frame_views, panel_cameras};
 
 fn color_table() -> &'static [(u8, u8, u8)] {
     static TABLE: OnceLock<Vec<(u8, u8, u8)>> = OnceLock::new();
@@ -112,7 +112,9 @@ pub fn to_gif(anim: &Animation) -> Result<Vec<u8>, VizError> {
     if indices.is_empty() {
         indices.push(0);
     }
+    let panels = panel_cameras(anim);
     let view_of = |i: usize| views.get(i).copied().unwrap_or((-1.0, 1.0, -1.0, 1.0));
+    let panels_of = |i: usize| -> Vec<Camera> { panels.iter().filter_map(|c| c.get(i).copied()).collect() };
     // render + quantise in parallel, encode in order
     let threads =
         std::thread::available_parallelism().map(|p| p.get()).unwrap_or(1).clamp(1, 4).min(indices.len());
@@ -124,7 +126,7 @@ pub fn to_gif(anim: &Animation) -> Result<Vec<u8>, VizError> {
                 scope.spawn(move || {
                     part.iter()
                         .map(|&i| {
-                            let svg = frame_svg_with_view(anim, i, view_of(i));
+                            let svg = frame_svg_with_view(anim, i, view_of(i), &panels_of(i));
                             svg_to_rgba(&svg, w, h).map(|rgba| index_pixels(&rgba))
                         })
                         .collect::<Vec<_>>()

@@ -28,7 +28,7 @@ use serde_json::{Value, json};
 use super::error::VizError;
 use super::io::{extension_of, write_atomic};
 use super::palette;
-use super::scene::{Animation, Camera, Shape, dims, frame_views};
+use super::scene::{Animation, Camera, Shape, dims, frame_views, panel_cameras, panel_columns};
 use super::svgutil::xml_escape;
 
 fn r1(v: f64) -> f64 {
@@ -96,6 +96,54 @@ fn shape_json(s: &Shape, cam: &Camera) -> Option<Value> {
     })
 }
 
+/// One frame's entry: its time, step, camera and shapes in pixels.
+fn frame_json(time: f64, step: usize, cam: &Camera, shapes: &[Shape]) -> Value {
+    let shapes: Vec<Value> = shapes.iter().filter_map(|s| shape_json(s, cam)).collect();
+    json!({
+        "t": if time.is_finite() { time } else { 0.0 },
+        "s": step,
+        "cam": [cam.xmin, cam.ymin, cam.k],
+        "g": shapes,
+    })
+}
+
+fn ground_json(ground: &[(f64, f64)]) -> Vec<Value> {
+    ground.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(|p| json!([p.0, p.1])).collect()
+}
+
+/// The panels beside the main view: each drawn by the player as a page of its own (its
+/// frames, cameras shifted to its column, ground), clipped to its column, its title a text.
+fn panels_json(anim: &Animation) -> Vec<Value> {
+    let cams = panel_cameras(anim);
+    panel_columns(anim)
+        .into_iter()
+        .zip(&cams)
+        .enumerate()
+        .map(|(k, ((x0, pw), cams))| {
+            let frames: Vec<Value> = anim
+                .frames
+                .iter()
+                .zip(cams)
+                .map(|(f, cam)| {
+                    let mut v = frame_json(f.time, f.step, cam, f.beside.get(k).map_or(&[], |s| s.as_slice()));
+                    if let Some(g) = v["g"].as_array_mut() {
+                        g.push(json!(["T", x0 + 10, 22, anim.panels[k].title]));
+                    }
+                    v
+                })
+                .collect();
+            json!({
+                "title": anim.panels[k].title,
+                "unit": anim.time_unit,
+                "x": x0,
+                "width": pw,
+                "ground": ground_json(&anim.panels[k].ground),
+                "frames": frames,
+            })
+        })
+        .collect()
+}
+
 /// The JSON document the player draws from (also handy for tests).
 pub fn animation_json(anim: &Animation) -> Value {
     let (w, h) = dims(anim);
@@ -104,34 +152,23 @@ pub fn animation_json(anim: &Animation) -> Value {
         .frames
         .iter()
         .zip(&views)
-        .map(|(f, v)| {
-            let cam = Camera::new(*v, w, h);
-            let shapes: Vec<Value> = f.shapes.iter().filter_map(|s| shape_json(s, &cam)).collect();
-            json!({
-                "t": if f.time.is_finite() { f.time } else { 0.0 },
-                "s": f.step,
-                "cam": [cam.xmin, cam.ymin, cam.k],
-                "g": shapes,
-            })
-        })
-        .collect();
-    let ground: Vec<Value> = anim
-        .ground
-        .iter()
-        .filter(|p| p.0.is_finite() && p.1.is_finite())
-        .map(|p| json!([p.0, p.1]))
+        .map(|(f, v)| frame_json(f.time, f.step, &Camera::new(*v, anim.width.clamp(16, 4096), h), &f.shapes))
         .collect();
     let fps = if anim.fps.is_finite() && anim.fps > 0.0 { anim.fps } else { 30.0 };
-    json!({
+    let mut doc = json!({
         "title": anim.title,
         "unit": anim.time_unit,
         "fps": fps,
         "width": w,
         "height": h,
         "palette": (0..palette::PALETTE.len()).map(palette::hex).collect::<Vec<_>>(),
-        "ground": ground,
+        "ground": ground_json(&anim.ground),
         "frames": frames,
-    })
+    });
+    if !anim.panels.is_empty() {
+        doc["panels"] = Value::Array(panels_json(anim));
+    }
+    doc
 }
 
 /// JSON text safe inside a `<script>` element.
@@ -173,7 +210,7 @@ pub(crate) const SUPPORT_HEAD_SCRIPT: &str = r#"<script>
 "#;
 
 /// Player code plus the status hook (include once per page, at the end of `<body>`).
-pub(crate) const PLAYER_SCRIPT: &str = r#"<script>
+const PLAYER_SCRIPT: &str = r#"<script>
 (function(){
   'use strict';
   var players = [];
@@ -315,6 +352,37 @@ pub(crate) const PLAYER_SCRIPT: &str = r#"<script>
 </script>
 "#;
 
+/// Where the player draws the panels beside the main view: after its shapes, before its
+/// title and readout.
+const PANELS_ANCHOR: &str = "      ctx.font = '16px ' + FONT; ctx.fillStyle = '#111111'; ctx.fillText(data.title, 10, 22);\n";
+
+/// Drawing of the panels: each panel's data is drawn by the same `draw` as the main view's,
+/// clipped to the panel's column (its cameras are already shifted there).
+const PANELS_SCRIPT: &str = r#"      if (data.panels) {
+        var whole = data;
+        for (var pj = 0; pj < whole.panels.length; pj++) {
+          var pn = whole.panels[pj];
+          ctx.save();
+          ctx.beginPath(); ctx.rect(pn.x, 0, pn.width, H); ctx.clip();
+          data = pn;
+          try { draw(i); } finally { data = whole; }
+          ctx.restore();
+          ctx.beginPath(); ctx.moveTo(pn.x + 0.5, 0); ctx.lineTo(pn.x + 0.5, H);
+          ctx.strokeStyle = '#cccccc'; ctx.lineWidth = 1; ctx.stroke();
+        }
+      }
+"#;
+
+/// The player code for a page; with `panels`, it also draws views beside the main one (a
+/// page without them gets the plain player, byte for byte).
+pub(crate) fn player_script(panels: bool) -> std::borrow::Cow<'static, str> {
+    if panels {
+        PLAYER_SCRIPT.replacen(PANELS_ANCHOR, &format!("{PANELS_SCRIPT}{PANELS_ANCHOR}"), 1).into()
+    } else {
+        PLAYER_SCRIPT.into()
+    }
+}
+
 /// Hidden elements the page hooks write into (include once per page).
 pub(crate) const STATUS_ELEMENTS: &str =
     "<pre id=\"errors\" hidden></pre>\n<pre id=\"ambler-status\" hidden></pre>\n";
@@ -356,8 +424,9 @@ pub fn to_html(anim: &Animation) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
          <title>{title}</title>\n{SUPPORT_HEAD_SCRIPT}<style>\nbody{{font-family:'DejaVu Sans',Verdana,Arial,sans-serif;margin:16px;color:#222}}\n{PLAYER_CSS}</style>\n\
-         </head>\n<body>\n{player}{STATUS_ELEMENTS}{PLAYER_SCRIPT}</body>\n</html>\n",
+         </head>\n<body>\n{player}{STATUS_ELEMENTS}{script}</body>\n</html>\n",
         player = player_markup(anim, ""),
+        script = player_script(!anim.panels.is_empty()),
     )
 }
 
@@ -419,6 +488,44 @@ mod tests {
         assert_eq!(html.matches("</script>").count(), 3);
         assert!(!html.contains("src=") && !html.contains("http://") && !html.contains("https://"));
         assert!(html.contains("<title>walker &lt;/script&gt;&lt;b&gt;</title>"));
+    }
+
+    #[test]
+    fn panels_are_drawn_beside_the_main_view_and_only_where_there_are_some() {
+        // without panels: the plain player and no panel data
+        let plain = to_html(&anim(3));
+        assert!(plain.contains(PLAYER_SCRIPT) && !plain.contains("data.panels"));
+        assert!(embedded_json(&plain).get("panels").is_none());
+        assert_eq!(player_script(false), PLAYER_SCRIPT);
+        // the panels' drawing goes in once, before the main title
+        assert_eq!(PLAYER_SCRIPT.matches(PANELS_ANCHOR).count(), 1);
+        let script = player_script(true);
+        assert_eq!(script.len(), PLAYER_SCRIPT.len() + PANELS_SCRIPT.len());
+        assert!(script.find("data.panels").unwrap() < script.find(PANELS_ANCHOR).unwrap());
+
+        let mut a = anim(3);
+        a.panels.push(super::super::scene::Panel {
+            title: "front".into(),
+            width: 200,
+            ground: vec![(-1.0, 0.0), (1.0, 0.0)],
+            view: Some((-1.0, 1.0, -0.5, 1.5)),
+        });
+        for f in &mut a.frames {
+            f.beside = vec![vec![Shape::Line { a: (-1.0, 0.0), b: (1.0, 1.0), width: 3.0, color: 0 }]];
+        }
+        let html = to_html(&a);
+        assert!(html.contains("data.panels") && html.contains("width=\"840\""));
+        let v = embedded_json(&html);
+        assert_eq!(v["width"], 840);
+        // the main camera still fills the main view's 640 px
+        let main = &v["frames"][0]["cam"];
+        assert_eq!(main, &animation_json(&anim(3))["frames"][0]["cam"]);
+        let p = &v["panels"][0];
+        assert_eq!((p["x"].as_u64(), p["width"].as_u64()), (Some(640), Some(200)));
+        // the view -1..1 across 200 px: the line's ends at the panel's edges, its title a text
+        let g = &p["frames"][1]["g"];
+        assert_eq!((g[0][1].as_f64(), g[0][3].as_f64()), (Some(640.0), Some(840.0)));
+        assert_eq!(g[1], json!(["T", 650, 22, "front"]));
     }
 
     #[test]

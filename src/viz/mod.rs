@@ -37,4 +37,4 @@ pub use html::save_animation;
 pub use picture::Picture;
 pub use plot::{Annotation, Figure, LineStyle, Series};
 pub use report::{Report, Section, html_escape, table_html};
-pub use scene::{Animation, Frame, Shape};
+pub use scene::{Animation, Frame, Panel, Shape};

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::error::VizError;
-use super::html::{PLAYER_CSS, PLAYER_SCRIPT, STATUS_ELEMENTS, SUPPORT_HEAD_SCRIPT, player_markup};
+use super::html::{PLAYER_CSS, STATUS_ELEMENTS, SUPPORT_HEAD_SCRIPT, player_markup, player_script};
 use super::io::{extension_of, write_atomic};
 use super::scene::Animation;
 
@@ -175,11 +175,13 @@ pub fn to_html(report: &Report) -> String {
         }
         body.push_str("</section>\n");
     }
+    let panels = report.sections.iter().any(|s| s.animation.as_ref().is_some_and(|a| !a.panels.is_empty()));
+    let script = player_script(panels);
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
          <title>{title}</title>\n{SUPPORT_HEAD_SCRIPT}<style>\n{REPORT_CSS}{PLAYER_CSS}</style>\n</head>\n<body>\n\
-         <h1>{title}</h1>\n{body}{STATUS_ELEMENTS}{PLAYER_SCRIPT}</body>\n</html>\n"
+         <h1>{title}</h1>\n{body}{STATUS_ELEMENTS}{script}</body>\n</html>\n"
     )
 }
 

@@ -161,6 +161,24 @@ pub struct Frame {
     pub step: usize,
     /// What to draw.
     pub shapes: Vec<Shape>,
+    /// What to draw in each of the animation's [`Panel`]s, in the panel's own world
+    /// coordinates (empty without panels).
+    pub beside: Vec<Vec<Shape>>,
+}
+
+/// A further view drawn to the right of the main one in every frame (a front view beside a
+/// side view), with its own ground and camera, chosen as the main one's is; the picture is
+/// as high as the animation and wider by the panel's width.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Panel {
+    /// Label drawn in the panel's top-left corner.
+    pub title: String,
+    /// Width in px.
+    pub width: u32,
+    /// Ground polyline drawn in every frame (filled below).
+    pub ground: Vec<(f64, f64)>,
+    /// Fixed view, as [`Animation::view`]; `None` = automatic.
+    pub view: Option<(f64, f64, f64, f64)>,
 }
 
 /// A sequence of frames with a camera.
@@ -185,6 +203,8 @@ pub struct Animation {
     pub height: u32,
     /// Unit of the frame times in the readout (`s`, or a scaled unit such as `sqrt(l/g)`).
     pub time_unit: String,
+    /// Views drawn beside the main one, left to right (each frame's [`Frame::beside`]).
+    pub panels: Vec<Panel>,
 }
 
 impl Animation {
@@ -199,11 +219,42 @@ impl Animation {
             width: 640,
             height: 400,
             time_unit: "s".into(),
+            panels: Vec::new(),
         }
     }
     /// Appends a frame.
     pub fn push(&mut self, time: f64, step: usize, shapes: Vec<Shape>) {
-        self.frames.push(Frame { time, step, shapes });
+        self.frames.push(Frame { time, step, shapes, beside: Vec::new() });
+    }
+    /// Appends a frame with the shapes of each panel.
+    pub fn push_with_panels(&mut self, time: f64, step: usize, shapes: Vec<Shape>, beside: Vec<Vec<Shape>>) {
+        self.frames.push(Frame { time, step, shapes, beside });
+    }
+    /// Panel `k` as an animation of its own (its frames, ground and width), from which its
+    /// camera is chosen.
+    fn panel_animation(&self, k: usize) -> Animation {
+        let p = &self.panels[k];
+        let frames = self
+            .frames
+            .iter()
+            .map(|f| Frame {
+                time: f.time,
+                step: f.step,
+                shapes: f.beside.get(k).cloned().unwrap_or_default(),
+                beside: Vec::new(),
+            })
+            .collect();
+        Animation {
+            title: p.title.clone(),
+            frames,
+            fps: self.fps,
+            view: p.view,
+            ground: p.ground.clone(),
+            width: p.width,
+            height: self.height,
+            time_unit: self.time_unit.clone(),
+            panels: Vec::new(),
+        }
     }
 }
 
@@ -212,8 +263,41 @@ pub fn readout(anim: &Animation, frame: &Frame) -> String {
     format!("t = {:.2} {}  step {}", frame.time, anim.time_unit, frame.step)
 }
 
-pub(crate) fn dims(anim: &Animation) -> (u32, u32) {
+/// Size of the main view in px.
+fn main_dims(anim: &Animation) -> (u32, u32) {
     (anim.width.clamp(16, 4096), anim.height.clamp(16, 4096))
+}
+
+/// Size of the whole picture in px: the main view and the panels beside it.
+pub(crate) fn dims(anim: &Animation) -> (u32, u32) {
+    let (w, h) = main_dims(anim);
+    let panels: u32 = anim.panels.iter().map(|p| p.width.clamp(16, 4096)).sum();
+    (w + panels, h)
+}
+
+/// Where each panel starts and how wide it is, in px.
+pub(crate) fn panel_columns(anim: &Animation) -> Vec<(u32, u32)> {
+    let mut x = main_dims(anim).0;
+    anim.panels
+        .iter()
+        .map(|p| {
+            let w = p.width.clamp(16, 4096);
+            x += w;
+            (x - w, w)
+        })
+        .collect()
+}
+
+/// Each panel's cameras, one per frame (panel by panel), shifted to the panel's column.
+pub(crate) fn panel_cameras(anim: &Animation) -> Vec<Vec<Camera>> {
+    let (_, h) = dims(anim);
+    panel_columns(anim)
+        .into_iter()
+        .enumerate()
+        .map(|(k, (x0, w))| {
+            frame_views(&anim.panel_animation(k)).into_iter().map(|v| Camera::new(v, w, h).shifted(x0)).collect()
+        })
+        .collect()
 }
 
 /// Widens `(xmin, xmax, ymin, ymax)` around its centre to the aspect
@@ -254,7 +338,7 @@ fn smooth(values: &[f64], half: usize) -> Vec<f64> {
 /// The world-coordinate view `(xmin, xmax, ymin, ymax)` of every frame,
 /// already fitted to the picture's aspect ratio (one entry per frame).
 pub fn frame_views(anim: &Animation) -> Vec<(f64, f64, f64, f64)> {
-    let (w, h) = dims(anim);
+    let (w, h) = main_dims(anim);
     let aspect = w as f64 / h as f64;
     let nf = anim.frames.len();
     if let Some(v) = anim.view {
@@ -352,6 +436,10 @@ impl Camera {
     pub fn new(view: (f64, f64, f64, f64), w: u32, h: u32) -> Self {
         let span = (view.1 - view.0).max(1e-12);
         Camera { xmin: view.0, ymin: view.2, k: w as f64 / span, h: h as f64 }
+    }
+    /// The same camera drawing `x0` px further right.
+    pub fn shifted(self, x0: u32) -> Self {
+        Camera { xmin: self.xmin - x0 as f64 / self.k, ..self }
     }
     pub fn p(&self, p: (f64, f64)) -> (f64, f64) {
         (
@@ -459,37 +547,51 @@ fn shape_svg(out: &mut String, s: &Shape, cam: &Camera) {
 }
 
 /// Frame `index` as a standalone SVG picture (ground, shapes, title and
-/// the `t = … s  step …` readout). An index past the end gives an empty scene.
+/// the `t = … s  step …` readout, and the panels beside). An index past the end gives an
+/// empty scene.
 pub fn frame_to_svg(anim: &Animation, index: usize) -> String {
     let views = frame_views(anim);
     let view = views.get(index).copied().unwrap_or((-1.0, 1.0, -1.0, 1.0));
-    frame_svg_with_view(anim, index, view)
+    let panels: Vec<Camera> = panel_cameras(anim).iter().filter_map(|c| c.get(index).copied()).collect();
+    frame_svg_with_view(anim, index, view, &panels)
 }
 
-pub(crate) fn frame_svg_with_view(anim: &Animation, index: usize, view: (f64, f64, f64, f64)) -> String {
-    let (w, h) = dims(anim);
-    let cam = Camera::new(view, w, h);
-    let mut out = svg_open(w, h);
-    if anim.ground.len() >= 2 {
-        let mut pts: Vec<(f64, f64)> = anim.ground.iter().map(|p| cam.p(*p)).collect();
-        pts.retain(|p| p.0.is_finite() && p.1.is_finite());
-        if pts.len() >= 2 {
-            let line: Vec<String> = pts.iter().map(|p| format!("{},{}", n(p.0), n(p.1))).collect();
-            let fill = format!(
-                "{} {},{} {},{}",
-                line.join(" "),
-                n(pts[pts.len() - 1].0),
-                n(h as f64 + 10.0),
-                n(pts[0].0),
-                n(h as f64 + 10.0)
-            );
-            let _ = writeln!(
-                out,
-                "<g class=\"ground\"><polygon points=\"{fill}\" fill=\"#ebe6dc\"/><polyline points=\"{}\" fill=\"none\" stroke=\"#6b5f4f\" stroke-width=\"2\"/></g>",
-                line.join(" ")
-            );
-        }
+/// The ground polyline, filled below, as an SVG group.
+fn ground_svg(out: &mut String, ground: &[(f64, f64)], cam: &Camera, h: u32) {
+    if ground.len() < 2 {
+        return;
     }
+    let mut pts: Vec<(f64, f64)> = ground.iter().map(|p| cam.p(*p)).collect();
+    pts.retain(|p| p.0.is_finite() && p.1.is_finite());
+    if pts.len() >= 2 {
+        let line: Vec<String> = pts.iter().map(|p| format!("{},{}", n(p.0), n(p.1))).collect();
+        let fill = format!(
+            "{} {},{} {},{}",
+            line.join(" "),
+            n(pts[pts.len() - 1].0),
+            n(h as f64 + 10.0),
+            n(pts[0].0),
+            n(h as f64 + 10.0)
+        );
+        let _ = writeln!(
+            out,
+            "<g class=\"ground\"><polygon points=\"{fill}\" fill=\"#ebe6dc\"/><polyline points=\"{}\" fill=\"none\" stroke=\"#6b5f4f\" stroke-width=\"2\"/></g>",
+            line.join(" ")
+        );
+    }
+}
+
+/// `panels[k]` is panel `k`'s camera in this frame.
+pub(crate) fn frame_svg_with_view(
+    anim: &Animation,
+    index: usize,
+    view: (f64, f64, f64, f64),
+    panels: &[Camera],
+) -> String {
+    let (w, h) = dims(anim);
+    let cam = Camera::new(view, main_dims(anim).0, h);
+    let mut out = svg_open(w, h);
+    ground_svg(&mut out, &anim.ground, &cam, h);
     out.push_str("<g class=\"shapes\">\n");
     if let Some(f) = anim.frames.get(index) {
         for s in &f.shapes {
@@ -497,6 +599,27 @@ pub(crate) fn frame_svg_with_view(anim: &Animation, index: usize, view: (f64, f6
         }
     }
     out.push_str("</g>\n");
+    for (k, ((x0, pw), pcam)) in panel_columns(anim).into_iter().zip(panels).enumerate() {
+        // the panel's own clip, so that neither view draws into the other
+        let _ = writeln!(
+            out,
+            "<g class=\"panel\"><clipPath id=\"panel{k}\"><rect x=\"{x0}\" y=\"0\" width=\"{pw}\" height=\"{h}\"/></clipPath>\n\
+             <rect x=\"{x0}\" y=\"0\" width=\"{pw}\" height=\"{h}\" fill=\"#ffffff\"/>\n<g clip-path=\"url(#panel{k})\">"
+        );
+        ground_svg(&mut out, &anim.panels[k].ground, pcam, h);
+        if let Some(shapes) = anim.frames.get(index).and_then(|f| f.beside.get(k)) {
+            for s in shapes {
+                shape_svg(&mut out, s, pcam);
+            }
+        }
+        let _ = writeln!(
+            out,
+            "</g>\n<line x1=\"{x0}\" y1=\"0\" x2=\"{x0}\" y2=\"{h}\" stroke=\"#cccccc\" stroke-width=\"1\"/>\n\
+             <text class=\"title\" x=\"{}\" y=\"22\" font-size=\"14\" fill=\"#111111\">{}</text></g>",
+            x0 + 10,
+            xml_escape(&anim.panels[k].title)
+        );
+    }
     let _ = writeln!(
         out,
         "<text class=\"title\" x=\"10\" y=\"22\" font-size=\"16\" fill=\"#111111\">{}</text>",
@@ -587,5 +710,39 @@ mod tests {
         // out-of-range frames and empty animations do not panic
         let _ = frame_to_svg(&a, 99);
         let _ = frame_to_svg(&Animation::new("empty"), 0);
+        assert!(!svg.contains("panel"));
+    }
+
+    #[test]
+    fn a_panel_is_drawn_in_its_own_column_with_its_own_camera() {
+        let mut a = Animation::new("two views");
+        for k in 0..5 {
+            let front = vec![Shape::Line { a: (0.0, 0.0), b: (0.1 * k as f64, 1.0), width: 3.0, color: 1 }];
+            a.push_with_panels(k as f64, 0, stick(0.5 * k as f64), vec![front]);
+        }
+        a.ground = vec![(-1.0, 0.0), (3.0, 0.0)];
+        a.panels.push(Panel { title: "front".into(), width: 200, ground: vec![(-1.0, 0.0), (1.0, 0.0)], view: None });
+        assert_eq!(dims(&a), (840, 400));
+        assert_eq!(panel_columns(&a), vec![(640, 200)]);
+        // the main view's camera is the one it has alone
+        let mut alone = a.clone();
+        alone.panels.clear();
+        assert_eq!(frame_views(&a), frame_views(&alone));
+        let cams = panel_cameras(&a);
+        assert_eq!(cams[0].len(), 5);
+        for cam in &cams[0] {
+            // the panel's shapes fall inside its column
+            for p in [(0.0, 0.0), (0.4, 1.0)] {
+                let q = cam.p(p);
+                assert!((640.0..=840.0).contains(&q.0) && (0.0..=400.0).contains(&q.1), "{q:?}");
+            }
+        }
+        let svg = frame_to_svg(&a, 2);
+        resvg::usvg::roxmltree::Document::parse(&svg).unwrap();
+        assert!(svg.contains("width=\"840\"") && svg.contains("clip-path=\"url(#panel0)\""));
+        assert_eq!(svg.matches("class=\"ground\"").count(), 2);
+        assert!(svg.contains(">front</text>"));
+        let png = crate::viz::raster::svg_to_rgba(&svg, 840, 400).unwrap();
+        assert_eq!(png.len(), 840 * 400 * 4);
     }
 }

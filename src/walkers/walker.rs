@@ -21,11 +21,12 @@ pub const SI: Units = Units { length: "m", time: "s", mass: "kg", energy: "J" };
 pub const SCALED: Units = Units { length: "l", time: "sqrt(l/g)", mass: "M", energy: "M g l" };
 
 /// A point of the walker's stick figure, in the world frame (x forward, y up), with the
-/// stance foot's contact point at the origin.
+/// stance foot's contact point at the origin; `Joint<3>` is a point of a 3-D figure
+/// ([`Walker::pose_3d`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Joint {
+pub struct Joint<const D: usize = 2> {
     pub name: &'static str,
-    pub at: [f64; 2],
+    pub at: [f64; D],
 }
 
 /// A walker: a hybrid system whose step ends at heel strike, with names and geometry.
@@ -66,6 +67,16 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     fn gravity(&self) -> f64;
     /// Stick-figure joints for drawing, and the links between them (indices into the joints).
     fn pose(&self, x: &[f64; N]) -> (Vec<Joint>, &'static [(usize, usize)]);
+    /// The stick figure in three dimensions, for a walker that leaves the sagittal plane;
+    /// `None` (the default) for a planar walker. Joints are in the slope frame (`x` down the
+    /// fall line, `y` along the slope's outward normal, `z` lateral) with the stance foot at
+    /// the origin, and described as the walker's state is: reflected at every heel strike so
+    /// that the swing leg is always on the `+z` side (the world picture mirrors odd steps back,
+    /// [`crate::plots::Timeline3d`]). The joint named `swing foot` is where the next stance
+    /// foot lands, and `stance hip` and `swing hip` are the ends of the hip axle.
+    fn pose_3d(&self, _x: &[f64; N]) -> Option<(Vec<Joint<3>>, &'static [(usize, usize)])> {
+        None
+    }
     /// Work done by impulses applied at the transition, from the pre-impact state: a toe-off
     /// push-off just before the heel-strike collision, a kick just after it; 0 for a passive
     /// walker. The collision loss is what the transition takes out beyond this.

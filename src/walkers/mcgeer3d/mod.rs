@@ -353,6 +353,19 @@ impl Walker<8> for McGeer3d {
         ];
         (pts, &[(0, 1), (1, 2), (2, 3)])
     }
+    /// The side view's joints in 3-D, from the tree's kinematics: the stance hip `R_C (0, 1,
+    /// 0)`, the swing hip `R_C (0, 1, w_hip)` and the swing foot.
+    fn pose_3d(&self, x: &[f64; 8]) -> Option<(Vec<Joint<3>>, &'static [(usize, usize)])> {
+        let r_c = tree::stance_rotation(x[2], x[1], x[0]);
+        let top = crate::mech::multibody::spatial::mul(&r_c, [0.0, 1.0, self.geometry.w_hip]);
+        let pts = vec![
+            Joint { name: "stance foot", at: [0.0; 3] },
+            Joint { name: "stance hip", at: tree::stance_hip(x) },
+            Joint { name: "swing hip", at: top },
+            Joint { name: "swing foot", at: self.swing_foot(x) },
+        ];
+        Some((pts, &[(0, 1), (1, 2), (2, 3)]))
+    }
     fn complete_on_section(&self, x: &mut [f64; 8], given: &[bool; 8]) {
         if !given[3] {
             x[3] = 0.0;
