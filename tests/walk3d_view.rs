@@ -7,8 +7,8 @@ use ambler::hybrid::{Trajectory, simulate};
 use ambler::mech::multibody::{Data, contact_point, forward_kinematics, point_position};
 use ambler::num::Options;
 use ambler::plots::{
-    Timeline, axle, hip_centre, hip_sway_figure, joint_at, timeline, walker_animation, yaw_roll,
-    yaw_roll_figure,
+    Timeline, axle, hip_centre, hip_path_figure, hip_sway_figure, joint_at, timeline, walker_animation,
+    yaw_roll, yaw_roll_figure,
 };
 use ambler::viz::html::animation_json;
 use ambler::walkers::{McGeer3d, Walker};
@@ -94,13 +94,25 @@ fn the_world_walk_alternates_its_feet_and_undoes_the_mirror() {
         // each step advances by its step length down the slope, as the side view's feet do
         let d = w.step_length(&traj.steps[k].pre_impact);
         assert!((b[0] - a[0] - d).abs() < 1e-12, "step {k}: {} against {d}", b[0] - a[0]);
-        let along = ((tl.feet[k + 1][0] - tl.feet[k][0]).powi(2) + (tl.feet[k + 1][1] - tl.feet[k][1]).powi(2)).sqrt();
+        let along = ((tl.feet[k + 1][0] - tl.feet[k][0]).powi(2)
+            + (tl.feet[k + 1][1] - tl.feet[k][1]).powi(2))
+        .sqrt();
         assert!((along - d).abs() < 1e-12);
-        // and lands on the other side by about the hip width: right on even steps
+        // and lands on the other side, right on even steps and left on odd ones, at least a
+        // hip width away and by the same amount every step (the gait is periodic)
         let side = b[2] - a[2];
-        let expected = if k % 2 == 0 { w_hip } else { -w_hip };
-        assert!((side - expected).abs() < 0.2 * w_hip, "step {k}: the foot lands {side} to the side");
+        let first = walk3d.feet[1][2] - walk3d.feet[0][2];
+        assert!(first > w_hip, "the first step lands {first} to the right");
+        let expected = if k % 2 == 0 { first } else { -first };
+        assert!(
+            (side - expected).abs() < 1e-6,
+            "step {k}: the foot lands {side} to the side, not {expected}"
+        );
         assert!(b[1].abs() < 1e-9, "step {k}: the foot lands {} off the slope", b[1]);
+    }
+    // so every other foot is on the same line: the walk goes straight down the slope
+    for k in 0..5 {
+        assert!((walk3d.feet[k + 2][2] - walk3d.feet[k][2]).abs() < 1e-6, "feet {k} and {}", k + 2);
     }
     // the pelvis turns continuously through each heel strike in the world, though the
     // state's yaw and roll jump there (each step is described mirrored)
@@ -160,6 +172,14 @@ fn the_figures_and_the_animation_show_the_world_walk() {
     let (lo, hi) = yaw.iter().fold((0.0_f64, 0.0_f64), |(l, h), y| (l.min(*y), h.max(*y)));
     assert!(lo < -0.01 && hi > 0.01, "the yaw swings both ways: {lo} to {hi}");
 
+    // the side view's hip path is the middle of the axle, about a leg length off the slope
+    let path = hip_path_figure(&w, &tl);
+    let (sg, cg) = w.slope().sin_cos();
+    for p in path.series[0].points.iter().filter(|p| p.0.is_finite()) {
+        let height = p.0 * sg + p.1 * cg;
+        assert!(height > 0.9 && height <= 1.0, "the hip {height} off the slope");
+    }
+
     let anim = walker_animation(&w, &tl, 25.0);
     assert_eq!(anim.panels.len(), 1);
     assert_eq!(anim.frames.len(), tl.points.len());
@@ -185,7 +205,9 @@ fn the_figures_and_the_animation_show_the_world_walk() {
                 f.shapes
                     .iter()
                     .filter_map(|s| match s {
-                        ambler::viz::Shape::Line { a, b, width, color: c } if *c == color && *width == 3.0 => {
+                        ambler::viz::Shape::Line { a, b, width, color: c }
+                            if *c == color && *width == 3.0 =>
+                        {
                             Some([*a, *b])
                         }
                         _ => None,

@@ -12,7 +12,8 @@ pub fn walker_animation<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>, f
     let first = tl.feet.first().copied().unwrap_or([0.0, 0.0]);
     let last = tl.feet.last().copied().unwrap_or([0.0, 0.0]);
     let reach = 1.5;
-    let ground = vec![(first[0] - reach * c, first[1] + reach * s), (last[0] + reach * c, last[1] - reach * s)];
+    let ground =
+        vec![(first[0] - reach * c, first[1] + reach * s), (last[0] + reach * c, last[1] - reach * s)];
     if let Some(walk) = &tl.walk3d {
         return walker_animation_3d(w, walk, ground, fps);
     }

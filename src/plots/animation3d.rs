@@ -40,10 +40,8 @@ fn view_shapes(
     let at = |j: &Joint<3>| project(slope, j.at);
     let swapped = step % 2 == 1;
     let half = tl.links.len() / 2;
-    let mut shapes: Vec<Shape> = trail
-        .windows(2)
-        .map(|p| Shape::Line { a: p[0], b: p[1], width: 1.5, color: 8 })
-        .collect();
+    let mut shapes: Vec<Shape> =
+        trail.windows(2).map(|p| Shape::Line { a: p[0], b: p[1], width: 1.5, color: 8 }).collect();
     shapes.extend(tl.links.iter().enumerate().map(|(k, (a, b))| Shape::Line {
         a: at(&joints[*a]),
         b: at(&joints[*b]),

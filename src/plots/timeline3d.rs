@@ -55,7 +55,8 @@ pub(super) fn world_walk<const N: usize, W: Walker<N>>(
     for (t, step, _, smp) in points {
         let foot = feet[(*step).min(feet.len() - 1)];
         let (joints, _) = w.pose_3d(&smp.state)?;
-        let at = joints.into_iter().map(|j| Joint { name: j.name, at: to_world(*step, foot, j.at) }).collect();
+        let at =
+            joints.into_iter().map(|j| Joint { name: j.name, at: to_world(*step, foot, j.at) }).collect();
         world.push((*t, *step, at));
     }
     Some(Timeline3d { points: world, links, strikes: strikes.to_vec(), feet })

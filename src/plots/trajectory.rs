@@ -1,8 +1,9 @@
 //! Figures of a simulation over several steps.
 
 use super::timeline::Timeline;
+use super::timeline3d::hip_centre;
 use crate::viz::{Figure, LineStyle, Series};
-use crate::walkers::{Walker, ground_reaction, slope_components};
+use crate::walkers::{Walker, ground_reaction, slope_components, slope_to_world};
 
 /// Indices of the coordinates (the variables in the unit of the first, `rad` for the walkers'
 /// angles, `m` for a runner's positions) and of their rates (`NAME_dot`), if any.
@@ -100,16 +101,22 @@ pub fn phase_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Fi
     fig
 }
 
-/// The hip's path in the world, with the slope, at equal aspect.
+/// The hip's path in the world, with the slope, at equal aspect; a 3-D walker's is the
+/// middle of its hip axle, seen from the side.
 pub fn hip_path_figure<const N: usize, W: Walker<N>>(w: &W, tl: &Timeline<N>) -> Figure {
     let u = w.units();
     let mut hip = Vec::new();
     let mut last_step = usize::MAX;
-    for (_, step, foot, s) in &tl.points {
+    for (i, (_, step, foot, s)) in tl.points.iter().enumerate() {
         if *step != last_step && last_step != usize::MAX {
             hip.push((f64::NAN, f64::NAN));
         }
         last_step = *step;
+        if let Some(h) = tl.walk3d.as_ref().and_then(|walk| hip_centre(&walk.points[i].2)) {
+            let p = slope_to_world(w.slope(), [h[0], h[1]]);
+            hip.push((p[0], p[1]));
+            continue;
+        }
         let (joints, _) = w.pose(&s.state);
         let h = joints.iter().find(|j| j.name == "hip" || j.name == "hub").map_or(joints[0].at, |j| j.at);
         hip.push((foot[0] + h[0], foot[1] + h[1]));

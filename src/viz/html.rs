@@ -125,7 +125,8 @@ fn panels_json(anim: &Animation) -> Vec<Value> {
                 .iter()
                 .zip(cams)
                 .map(|(f, cam)| {
-                    let mut v = frame_json(f.time, f.step, cam, f.beside.get(k).map_or(&[], |s| s.as_slice()));
+                    let mut v =
+                        frame_json(f.time, f.step, cam, f.beside.get(k).map_or(&[], |s| s.as_slice()));
                     if let Some(g) = v["g"].as_array_mut() {
                         g.push(json!(["T", x0 + 10, 22, anim.panels[k].title]));
                     }
@@ -354,7 +355,8 @@ const PLAYER_SCRIPT: &str = r#"<script>
 
 /// Where the player draws the panels beside the main view: after its shapes, before its
 /// title and readout.
-const PANELS_ANCHOR: &str = "      ctx.font = '16px ' + FONT; ctx.fillStyle = '#111111'; ctx.fillText(data.title, 10, 22);\n";
+const PANELS_ANCHOR: &str =
+    "      ctx.font = '16px ' + FONT; ctx.fillStyle = '#111111'; ctx.fillText(data.title, 10, 22);\n";
 
 /// Drawing of the panels: each panel's data is drawn by the same `draw` as the main view's,
 /// clipped to the panel's column (its cameras are already shifted there).

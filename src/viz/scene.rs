@@ -295,7 +295,10 @@ pub(crate) fn panel_cameras(anim: &Animation) -> Vec<Vec<Camera>> {
         .into_iter()
         .enumerate()
         .map(|(k, (x0, w))| {
-            frame_views(&anim.panel_animation(k)).into_iter().map(|v| Camera::new(v, w, h).shifted(x0)).collect()
+            frame_views(&anim.panel_animation(k))
+                .into_iter()
+                .map(|v| Camera::new(v, w, h).shifted(x0))
+                .collect()
         })
         .collect()
 }
@@ -721,7 +724,12 @@ mod tests {
             a.push_with_panels(k as f64, 0, stick(0.5 * k as f64), vec![front]);
         }
         a.ground = vec![(-1.0, 0.0), (3.0, 0.0)];
-        a.panels.push(Panel { title: "front".into(), width: 200, ground: vec![(-1.0, 0.0), (1.0, 0.0)], view: None });
+        a.panels.push(Panel {
+            title: "front".into(),
+            width: 200,
+            ground: vec![(-1.0, 0.0), (1.0, 0.0)],
+            view: None,
+        });
         assert_eq!(dims(&a), (840, 400));
         assert_eq!(panel_columns(&a), vec![(640, 200)]);
         // the main view's camera is the one it has alone
