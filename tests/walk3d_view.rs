@@ -7,11 +7,11 @@ use ambler::hybrid::{Trajectory, simulate};
 use ambler::mech::multibody::{Data, contact_point, forward_kinematics, point_position};
 use ambler::num::Options;
 use ambler::plots::{
-    Timeline, axle, hip_centre, hip_path_figure, hip_sway_figure, joint_at, timeline, walker_animation,
-    yaw_roll, yaw_roll_figure,
+    Timeline, axle, hip_centre, hip_path_figure, hip_sway_figure, joint_at, timeline, to_world,
+    walker_animation, yaw_roll, yaw_roll_figure,
 };
 use ambler::viz::html::animation_json;
-use ambler::walkers::{McGeer3d, Walker};
+use ambler::walkers::{Joint, McGeer3d, Walker};
 
 /// States off the sagittal plane, on and off the section.
 fn states(w: &McGeer3d) -> Vec<[f64; 8]> {
@@ -118,7 +118,9 @@ fn the_world_walk_alternates_its_feet_and_undoes_the_mirror() {
     // state's yaw and roll jump there (each step is described mirrored)
     let world_angles = |step: usize, x: &[f64; 8]| -> (f64, f64) {
         let (joints, _) = w.pose_3d(x).unwrap();
-        yaw_roll(axle(step, &joints).unwrap()).unwrap()
+        let world: Vec<Joint<3>> =
+            joints.into_iter().map(|j| Joint { name: j.name, at: to_world(step, [0.0; 3], j.at) }).collect();
+        yaw_roll(axle(step, &world).unwrap()).unwrap()
     };
     let mut yaw_at_strikes = Vec::new();
     for (k, r) in traj.steps.iter().enumerate() {

@@ -67,9 +67,9 @@ pub fn joint_at(joints: &[Joint<3>], name: &str) -> Option<[f64; 3]> {
     joints.iter().find(|j| j.name == name).map(|j| j.at)
 }
 
-/// The hip axle from the left hip to the right one, in the world: the first step's stance
-/// leg is the left one, so the axle runs from the stance hip to the swing hip on even steps
-/// and back on odd ones.
+/// The hip axle from the left hip to the right one, from a step's joints in the world (a
+/// [`Timeline3d`] point's, mirror undone): the first step's stance leg is the left one, so the
+/// axle runs from the stance hip to the swing hip on even steps and back on odd ones.
 pub fn axle(step: usize, joints: &[Joint<3>]) -> Option<[f64; 3]> {
     let (a, b) = (joint_at(joints, "stance hip")?, joint_at(joints, "swing hip")?);
     let m = mirror(step);
