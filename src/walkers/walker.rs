@@ -29,6 +29,9 @@ pub struct Joint<const D: usize = 2> {
     pub at: [f64; D],
 }
 
+/// A 3-D stick figure: its joints and the links between them (indices into the joints).
+pub type Pose3 = (Vec<Joint<3>>, &'static [(usize, usize)]);
+
 /// A walker: a hybrid system whose step ends at heel strike, with names and geometry.
 pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     /// Registry name, e.g. `simplest`.
@@ -74,7 +77,7 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     /// that the swing leg is always on the `+z` side (the world picture mirrors odd steps back,
     /// [`crate::plots::Timeline3d`]). The joint named `swing foot` is where the next stance
     /// foot lands, and `stance hip` and `swing hip` are the ends of the hip axle.
-    fn pose_3d(&self, _x: &[f64; N]) -> Option<(Vec<Joint<3>>, &'static [(usize, usize)])> {
+    fn pose_3d(&self, _x: &[f64; N]) -> Option<Pose3> {
         None
     }
     /// Work done by impulses applied at the transition, from the pre-impact state: a toe-off

@@ -37,7 +37,7 @@ mod dynamics;
 mod tree;
 
 use super::params::{ParamSpec, Params};
-use super::walker::{Joint, SCALED, Units, Walker, walker_from_params};
+use super::walker::{Joint, Pose3, SCALED, Units, Walker, walker_from_params};
 use crate::error::Result;
 use crate::hybrid::{Guard, GuardEffect, HybridModel};
 use crate::mech::multibody::{Data, Model, energy, forward_kinematics};
@@ -355,7 +355,7 @@ impl Walker<8> for McGeer3d {
     }
     /// The side view's joints in 3-D, from the tree's kinematics: the stance hip `R_C (0, 1,
     /// 0)`, the swing hip `R_C (0, 1, w_hip)` and the swing foot.
-    fn pose_3d(&self, x: &[f64; 8]) -> Option<(Vec<Joint<3>>, &'static [(usize, usize)])> {
+    fn pose_3d(&self, x: &[f64; 8]) -> Option<Pose3> {
         let r_c = tree::stance_rotation(x[2], x[1], x[0]);
         let top = crate::mech::multibody::spatial::mul(&r_c, [0.0, 1.0, self.geometry.w_hip]);
         let pts = vec![
