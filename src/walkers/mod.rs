@@ -9,6 +9,7 @@ mod geometry;
 mod input;
 mod inverted_pendulum;
 pub mod mcgeer3d;
+pub mod mcgeer3d_roll;
 mod mcgeer_run;
 mod mech_walker;
 mod params;
@@ -31,6 +32,7 @@ pub use input::{ForceInput, ImpulseInput, Impulses, MAX_IMPULSES, SeedHint};
 pub use inverted_pendulum::InvertedPendulumWalker;
 pub use mcgeer_run::{McGeerRunner, RunnerBody};
 pub use mcgeer3d::McGeer3d;
+pub use mcgeer3d_roll::McGeer3dRoll;
 pub use mech_walker::{FileDrive, MechPlant, MechWalker};
 pub use params::{ParamKind, ParamSpec, Params};
 pub use reaction::{ground_reaction, slope_components};
@@ -116,6 +118,13 @@ pub const MODELS: &[ModelInfo] = &[
         specs: mcgeer3d::SPECS,
     },
     ModelInfo {
+        name: "mcgeer-3d-roll",
+        title: "McGeer's 3-D biped with roll-spring hips: each leg also rolls about its fore/aft axis on a torsional spring",
+        source: "McGeer 1991, 'Passive dynamic biped catalogue', Sec. 3 (end: roll joints with stiff torsional springs)",
+        units: "scaled by leg length l, gravity g and total mass M",
+        specs: mcgeer3d_roll::SPECS,
+    },
+    ModelInfo {
         name: "mcgeer-run",
         title: "McGeer's passive runner: two telescopic spring legs with mass on a hip spring",
         source: "McGeer 1989, 'Passive bipedal running', Proc. R. Soc. Lond. B 240:107-134; McGeer 1991, 'Passive dynamic biped catalogue', Fig. 6",
@@ -166,6 +175,7 @@ pub enum AnyWalker {
     InvertedPendulum(InvertedPendulumWalker),
     SlipWalk(SlipWalker),
     McGeer3d(McGeer3d),
+    McGeer3dRoll(McGeer3dRoll),
     McGeerRun(McGeerRunner),
     /// Walkers from files, by state dimension.
     Mech4(MechWalker<4>),
@@ -208,6 +218,7 @@ pub fn build_with(info: &'static ModelInfo, params: Params) -> Result<AnyWalker>
         "inverted-pendulum" => AnyWalker::InvertedPendulum(InvertedPendulumWalker::new(params)?),
         "slip-walk" => AnyWalker::SlipWalk(SlipWalker::new(params)?),
         "mcgeer-3d" => AnyWalker::McGeer3d(McGeer3d::new(params)?),
+        "mcgeer-3d-roll" => AnyWalker::McGeer3dRoll(McGeer3dRoll::new(params)?),
         "mcgeer-run" | "mcgeer-hop" => AnyWalker::McGeerRun(McGeerRunner::new(info.name, params)?),
         _ => AnyWalker::Compass(CompassGait::new(info.name, params)?),
     })
@@ -226,6 +237,7 @@ macro_rules! with_walker {
             $crate::walkers::AnyWalker::InvertedPendulum($w) => $body,
             $crate::walkers::AnyWalker::SlipWalk($w) => $body,
             $crate::walkers::AnyWalker::McGeer3d($w) => $body,
+            $crate::walkers::AnyWalker::McGeer3dRoll($w) => $body,
             $crate::walkers::AnyWalker::McGeerRun($w) => $body,
             $crate::walkers::AnyWalker::Mech4($w) => $body,
             $crate::walkers::AnyWalker::Mech6($w) => $body,

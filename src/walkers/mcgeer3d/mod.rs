@@ -34,7 +34,7 @@
 //! 0.15.
 
 mod dynamics;
-mod tree;
+pub(crate) mod tree;
 
 use super::params::{ParamSpec, Params};
 use super::walker::{Joint, SCALED, Units, Walker, walker_from_params};
@@ -47,11 +47,11 @@ pub use dynamics::StanceDynamics;
 use nalgebra::Complex;
 pub use tree::{build_tree, euler_angles, rotation, stance_rotation, swing_foot};
 
-const fn real(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
+pub(crate) const fn real(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
     ParamSpec::closed(name, "", default, (min, max), d)
 }
 
-const fn length(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
+pub(crate) const fn length(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
     ParamSpec::closed(name, "l", default, (min, max), d)
 }
 
@@ -90,7 +90,7 @@ pub const SPECS: &[ParamSpec] = &[
 /// point foot passes the slope at mid-stride (McGeer's "slightly below ground level").
 pub const MIN_SPLIT: f64 = 0.1;
 
-const GUARDS: &[Guard] = &[
+pub(crate) const GUARDS: &[Guard] = &[
     Guard { name: "heel strike", direction: Direction::Falling, effect: GuardEffect::EndStep },
     Guard { name: "hip reached the slope", direction: Direction::Falling, effect: GuardEffect::Fall },
 ];
@@ -110,6 +110,25 @@ pub struct Geometry {
     pub slope: f64,
 }
 
+impl Geometry {
+    /// The geometry from a parameter set holding [`SPECS`]'s names.
+    pub fn from_params(params: &Params) -> Self {
+        let m_leg = params.get("m_leg");
+        Geometry {
+            w_hip: params.get("w_hip"),
+            m_leg,
+            m_t: 1.0 - 2.0 * m_leg,
+            c: params.get("c"),
+            dy: params.get("dy"),
+            dz: params.get("dz"),
+            r_gyr_x: params.get("r_gyr_x"),
+            r_gyr_y: params.get("r_gyr_y"),
+            r_gyr_z: params.get("r_gyr_z"),
+            slope: params.get("slope"),
+        }
+    }
+}
+
 /// McGeer's 3-D biped.
 #[derive(Clone, Debug)]
 pub struct McGeer3d {
@@ -126,19 +145,7 @@ pub const STATE_NAMES: [&str; 8] =
 
 impl McGeer3d {
     pub fn new(params: Params) -> Result<Self> {
-        let m_leg = params.get("m_leg");
-        let geometry = Geometry {
-            w_hip: params.get("w_hip"),
-            m_leg,
-            m_t: 1.0 - 2.0 * m_leg,
-            c: params.get("c"),
-            dy: params.get("dy"),
-            dz: params.get("dz"),
-            r_gyr_x: params.get("r_gyr_x"),
-            r_gyr_y: params.get("r_gyr_y"),
-            r_gyr_z: params.get("r_gyr_z"),
-            slope: params.get("slope"),
-        };
+        let geometry = Geometry::from_params(&params);
         let stance_tree = build_tree(&geometry, false)?;
         let impact_tree = build_tree(&geometry, true)?;
         let dynamics = StanceDynamics::new(&geometry);
@@ -374,7 +381,7 @@ impl Walker<8> for McGeer3d {
 /// rates vanish, `lateral` when its pitch parts do; a lateral multiplier outside the unit
 /// circle on the real axis is McGeer's spiral (`z` > 1 in magnitude, roll and yaw growing
 /// together), one on the unit circle (to 1e-6) neutral, a zero one the section's constraint.
-fn mode_name(z: Complex<f64>, v: &[Complex<f64>]) -> String {
+pub(crate) fn mode_name(z: Complex<f64>, v: &[Complex<f64>]) -> String {
     if z.norm() < 1e-9 {
         return "section".into();
     }

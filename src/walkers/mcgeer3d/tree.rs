@@ -41,7 +41,7 @@ const MAX_WORKSPACES: usize = 16;
 /// Run `f` with a workspace for `model` and scalar `D`, reused from earlier calls on this
 /// thread when it has the model's shape; its body inertias are copied from `model` each time,
 /// so a workspace left by a dropped tree at the same address is never read stale.
-fn with_data<D: Real, R>(model: &Model, f: impl FnOnce(&mut Data<D>) -> R) -> R {
+pub(crate) fn with_data<D: Real, R>(model: &Model, f: impl FnOnce(&mut Data<D>) -> R) -> R {
     let key = (model as *const Model as usize, TypeId::of::<D>());
     let mut entry = WORKSPACES.with(|w| {
         let mut w = w.borrow_mut();
@@ -119,7 +119,7 @@ fn add3(a: &M3<f64>, b: &M3<f64>) -> M3<f64> {
 
 /// The leg's rotational inertia about its mass centre in its own axes: McGeer's radii of
 /// gyration about the leg axis (`r_gyr_x`), fore/aft (`r_gyr_y`) and the hip axle (`r_gyr_z`).
-fn leg_inertia(g: &Geometry) -> M3<f64> {
+pub(crate) fn leg_inertia(g: &Geometry) -> M3<f64> {
     let m = g.m_leg;
     [
         [m * g.r_gyr_y * g.r_gyr_y, 0.0, 0.0],
@@ -128,7 +128,7 @@ fn leg_inertia(g: &Geometry) -> M3<f64> {
     ]
 }
 
-fn revolute(axis: [f64; 3], at: V3<f64>) -> Joint {
+pub(crate) fn revolute(axis: [f64; 3], at: V3<f64>) -> Joint {
     Joint { kind: JointKind::Revolute { axis }, placement: Transform::translation(at) }
 }
 
@@ -154,20 +154,7 @@ pub(super) fn swing_body(g: &Geometry) -> (f64, V3<f64>, M3<f64>) {
 /// joints first, `q = (x, y, z, psi, phi, theta_C, q_rel)`), with the swing foot as a point
 /// contact.
 pub fn build_tree(g: &Geometry, floating: bool) -> Result<Model, TreeError> {
-    let (sg, cg) = g.slope.sin_cos();
-    let mut model = Model::new([sg, -cg, 0.0]);
-    let zero = [[0.0; 3]; 3];
-    let mut parent = None;
-    if floating {
-        for (k, name) in ["x", "y", "z"].iter().enumerate() {
-            let mut axis = [0.0; 3];
-            axis[k] = 1.0;
-            let joint = Joint { kind: JointKind::Prismatic { axis }, placement: Transform::identity() };
-            parent = Some(model.add_body(parent, joint, name, 0.0, [0.0; 3], zero)?);
-        }
-    }
-    let yaw = model.add_body(parent, revolute([0.0, 1.0, 0.0], [0.0; 3]), "yaw", 0.0, [0.0; 3], zero)?;
-    let roll = model.add_body(Some(yaw), revolute([1.0, 0.0, 0.0], [0.0; 3]), "roll", 0.0, [0.0; 3], zero)?;
+    let (mut model, roll) = foot_frames(g, floating)?;
     let (m, com, inertia) = stance_body(g);
     let stance =
         model.add_body(Some(roll), revolute([0.0, 0.0, -1.0], [0.0; 3]), "stance leg", m, com, inertia)?;
@@ -189,6 +176,28 @@ pub fn build_tree(g: &Geometry, floating: bool) -> Result<Model, TreeError> {
         rows: ContactRows::Spatial,
     })?;
     Ok(model)
+}
+
+/// The start of a walker's tree on the slope (gravity along `(sin gamma, -cos gamma, 0)`):
+/// three prismatic joints when `floating` (the impact tree), then the massless yaw frame about
+/// `y` and roll frame about the yawed `x` at the stance foot; returns the model and the roll
+/// frame, on which the stance leg's pitch joint hangs.
+pub(crate) fn foot_frames(g: &Geometry, floating: bool) -> Result<(Model, usize), TreeError> {
+    let (sg, cg) = g.slope.sin_cos();
+    let mut model = Model::new([sg, -cg, 0.0]);
+    let zero = [[0.0; 3]; 3];
+    let mut parent = None;
+    if floating {
+        for (k, name) in ["x", "y", "z"].iter().enumerate() {
+            let mut axis = [0.0; 3];
+            axis[k] = 1.0;
+            let joint = Joint { kind: JointKind::Prismatic { axis }, placement: Transform::identity() };
+            parent = Some(model.add_body(parent, joint, name, 0.0, [0.0; 3], zero)?);
+        }
+    }
+    let yaw = model.add_body(parent, revolute([0.0, 1.0, 0.0], [0.0; 3]), "yaw", 0.0, [0.0; 3], zero)?;
+    let roll = model.add_body(Some(yaw), revolute([1.0, 0.0, 0.0], [0.0; 3]), "roll", 0.0, [0.0; 3], zero)?;
+    Ok((model, roll))
 }
 
 /// Tree coordinates `(q, q')` of a state `[theta_C, phi, psi, theta_F, omega_x, omega_y,
