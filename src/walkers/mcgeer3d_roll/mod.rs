@@ -50,7 +50,7 @@ const ROLL_SPECS: [ParamSpec; 4] = [
         (0.5, 1.0e6),
         "stiffness of each hip's roll spring",
     ),
-    ParamSpec::closed("c_roll", "M sqrt(g l^3)/rad", 0.0, (0.0, 100.0), "damping of each hip's roll spring"),
+    ParamSpec::closed("c_roll", "M sqrt(g l^3)/rad", 0.5, (0.0, 100.0), "damping of each hip's roll spring"),
     real("beta0_C", 0.0, -0.5, 0.5, "stance hip's roll-spring equilibrium [rad], positive abducting"),
     length(
         "step_width",
@@ -105,6 +105,15 @@ pub struct McGeer3dRoll {
 impl McGeer3dRoll {
     pub fn new(params: Params) -> Result<Self> {
         let geometry = Geometry::from_params(&params);
+        if geometry.w_hip <= 0.0 {
+            return Err(AmblerError::OutOfRange {
+                name: "w_hip".into(),
+                value: geometry.w_hip,
+                range: "(0, 1] (at w_hip = 0 the two hips' roll axes meet when the legs pass, and the \
+                        mass matrix is singular)"
+                    .into(),
+            });
+        }
         let splay = params.get("step_width") - geometry.w_hip;
         if splay.abs() > MAX_SPLAY {
             return Err(AmblerError::OutOfRange {
