@@ -45,7 +45,9 @@ fn roll_stride(c: &mut Criterion) {
     group.bench_function("stride with exact Jacobian", |b| {
         b.iter(|| map.stride_with_jacobian(black_box(&x0)).unwrap())
     });
-    group.bench_function("find_gaits (as ambler cycle)", |b| b.iter(|| find_gaits(black_box(&w), Options::default())));
+    group.bench_function("find_gaits (as ambler cycle)", |b| {
+        b.iter(|| find_gaits(black_box(&w), Options::default()))
+    });
     group.finish();
 }
 

@@ -121,11 +121,13 @@ fn heel_strike_keeps_the_momenta_of_the_free_joints() {
     close("trailing leg about its roll axis", after, -before);
     // the trailing leg about the axle line (the hip mass on the line adds nothing)
     let before = dot(momentum_about(&w, &pre, &[STANCE, AXLE], p_pre.stance_hip), column(&f_pre[1], 2));
-    let after = dot(momentum_about(&w, &post, &[AXLE, PITCH, SWING], p_post.stance_hip), column(&f_post[1], 2));
+    let after =
+        dot(momentum_about(&w, &post, &[AXLE, PITCH, SWING], p_post.stance_hip), column(&f_post[1], 2));
     close("trailing leg about the axle", after, before);
     // the trailing leg and the hip mass about the leading leg's roll axis at the far hip
     let before = dot(momentum_about(&w, &pre, &[STANCE, AXLE, PITCH], p_pre.swing_hip), column(&f_pre[3], 0));
-    let after = dot(momentum_about(&w, &post, &[AXLE, PITCH, SWING], p_post.stance_hip), column(&f_post[0], 0));
+    let after =
+        dot(momentum_about(&w, &post, &[AXLE, PITCH, SWING], p_post.stance_hip), column(&f_post[0], 0));
     close("trailing side about the leading leg's roll axis", after, -before);
     // the impulse does act on the roll joints: their rates jump
     assert!((post[10] - pre[11]).abs() > 1e-2 && (post[11] - pre[10]).abs() > 1e-2, "{pre:?} -> {post:?}");

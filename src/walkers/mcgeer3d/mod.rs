@@ -51,7 +51,13 @@ pub(crate) const fn real(name: &'static str, default: f64, min: f64, max: f64, d
     ParamSpec::closed(name, "", default, (min, max), d)
 }
 
-pub(crate) const fn length(name: &'static str, default: f64, min: f64, max: f64, d: &'static str) -> ParamSpec {
+pub(crate) const fn length(
+    name: &'static str,
+    default: f64,
+    min: f64,
+    max: f64,
+    d: &'static str,
+) -> ParamSpec {
     ParamSpec::closed(name, "l", default, (min, max), d)
 }
 

@@ -43,13 +43,7 @@ pub use tree::Springs;
 
 /// The roll springs' parameters, after `mcgeer-3d`'s.
 const ROLL_SPECS: [ParamSpec; 4] = [
-    ParamSpec::closed(
-        "k_roll",
-        "M g l/rad",
-        20.0,
-        (0.5, 1.0e6),
-        "stiffness of each hip's roll spring",
-    ),
+    ParamSpec::closed("k_roll", "M g l/rad", 20.0, (0.5, 1.0e6), "stiffness of each hip's roll spring"),
     ParamSpec::closed("c_roll", "M sqrt(g l^3)/rad", 0.5, (0.0, 100.0), "damping of each hip's roll spring"),
     real("beta0_C", 0.0, -0.5, 0.5, "stance hip's roll-spring equilibrium [rad], positive abducting"),
     length(
@@ -86,8 +80,18 @@ pub const MAX_SPLAY: f64 = 0.5;
 
 /// State names: `mcgeer-3d`'s and the hip roll angles with their rates.
 pub const STATE_NAMES: [&str; 12] = [
-    "theta_C", "phi", "psi", "theta_F", "omega_x", "omega_y", "Omega_C", "Omega_F", "beta_C", "beta_F",
-    "beta_C_dot", "beta_F_dot",
+    "theta_C",
+    "phi",
+    "psi",
+    "theta_F",
+    "omega_x",
+    "omega_y",
+    "Omega_C",
+    "Omega_F",
+    "beta_C",
+    "beta_F",
+    "beta_C_dot",
+    "beta_F_dot",
 ];
 
 /// McGeer's 3-D biped with roll-spring hips.
@@ -281,7 +285,11 @@ impl Walker<12> for McGeer3dRoll {
         use crate::mech::multibody::spatial::{add, lift, mul};
         let stance = mul(&r_c, lift([g.dy, g.c, g.dz]));
         let swing = add(p.swing_hip, mul(&r_f, lift([g.dy, g.c - 1.0, -g.dz])));
-        vec![(g.m_leg, [stance[0], stance[1]]), (g.m_t, [p.hip_mass[0], p.hip_mass[1]]), (g.m_leg, [swing[0], swing[1]])]
+        vec![
+            (g.m_leg, [stance[0], stance[1]]),
+            (g.m_t, [p.hip_mass[0], p.hip_mass[1]]),
+            (g.m_leg, [swing[0], swing[1]]),
+        ]
     }
     /// Side view (slope frame `x`, `y`): stance foot, stance hip, swing hip, swing foot.
     fn pose(&self, x: &[f64; 12]) -> (Vec<Joint>, &'static [(usize, usize)]) {

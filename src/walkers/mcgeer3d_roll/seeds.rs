@@ -26,7 +26,10 @@ impl McGeer3dRoll {
         for _ in 0..ITERATIONS {
             let (q, _) = tree_coordinates(&y);
             let Ok(g) = bias_force(model, &mut d, &q, &[0.0; 6]) else { break };
-            let next = [self.springs.beta0[0] - g[3] / self.springs.k, self.springs.beta0[1] - g[5] / self.springs.k];
+            let next = [
+                self.springs.beta0[0] - g[3] / self.springs.k,
+                self.springs.beta0[1] - g[5] / self.springs.k,
+            ];
             let change = (next[0] - y[8]).abs().max((next[1] - y[9]).abs());
             y[8] = next[0];
             y[9] = next[1];

@@ -23,8 +23,8 @@
 //! beta'`, with its own equilibrium `beta_0` at the stance hip and the swing hip.
 
 use crate::mech::multibody::spatial::{M3, V3, add, lift, mat_mul, mul};
-use crate::mech::multibody::{Data, Model, TreeError, body_accelerations, energy, forward_dynamics_crba};
 use crate::mech::multibody::{Contact, ContactRows, forward_kinematics};
+use crate::mech::multibody::{Data, Model, TreeError, body_accelerations, energy, forward_dynamics_crba};
 use crate::real::{Real, c};
 use crate::walkers::mcgeer3d::Geometry;
 use crate::walkers::mcgeer3d::tree::{
@@ -51,7 +51,9 @@ pub struct Springs {
 impl Springs {
     /// The springs' torques on `beta_C` and `beta_F`.
     pub fn torques<D: Real>(&self, beta: [D; 2], rate: [D; 2]) -> [D; 2] {
-        std::array::from_fn(|i| -(beta[i] - c::<D>(self.beta0[i])) * c::<D>(self.k) - rate[i] * c::<D>(self.c))
+        std::array::from_fn(|i| {
+            -(beta[i] - c::<D>(self.beta0[i])) * c::<D>(self.k) - rate[i] * c::<D>(self.c)
+        })
     }
 
     /// The springs' energy, `k/2 sum (beta - beta_0)^2`.
@@ -67,8 +69,14 @@ pub fn build_tree(g: &Geometry, floating: bool) -> Result<Model, TreeError> {
     let (mut model, roll) = foot_frames(g, floating)?;
     let zero = [[0.0; 3]; 3];
     let leg = leg_inertia(g);
-    let stance =
-        model.add_body(Some(roll), revolute(PITCH_AXIS, [0.0; 3]), "stance leg", g.m_leg, [g.dy, g.c, g.dz], leg)?;
+    let stance = model.add_body(
+        Some(roll),
+        revolute(PITCH_AXIS, [0.0; 3]),
+        "stance leg",
+        g.m_leg,
+        [g.dy, g.c, g.dz],
+        leg,
+    )?;
     let axle = model.add_body(
         Some(stance),
         revolute(ROLL_AXIS, [0.0, 1.0, 0.0]),
@@ -77,10 +85,22 @@ pub fn build_tree(g: &Geometry, floating: bool) -> Result<Model, TreeError> {
         [0.0, 0.0, 0.5 * g.w_hip],
         zero,
     )?;
-    let pitch =
-        model.add_body(Some(axle), revolute(PITCH_AXIS, [0.0, 0.0, g.w_hip]), "swing pitch", 0.0, [0.0; 3], zero)?;
-    let swing =
-        model.add_body(Some(pitch), revolute(ROLL_AXIS, [0.0; 3]), "swing leg", g.m_leg, [g.dy, g.c - 1.0, -g.dz], leg)?;
+    let pitch = model.add_body(
+        Some(axle),
+        revolute(PITCH_AXIS, [0.0, 0.0, g.w_hip]),
+        "swing pitch",
+        0.0,
+        [0.0; 3],
+        zero,
+    )?;
+    let swing = model.add_body(
+        Some(pitch),
+        revolute(ROLL_AXIS, [0.0; 3]),
+        "swing leg",
+        g.m_leg,
+        [g.dy, g.c - 1.0, -g.dz],
+        leg,
+    )?;
     model.add_contact(Contact {
         name: "swing foot".into(),
         body: swing,
