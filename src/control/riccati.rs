@@ -64,13 +64,7 @@ pub fn solve_dare(
     }
     const MAX_ITERS: usize = 100_000;
     const TOL: f64 = 1e-13;
-    // An ill-conditioned pair (a strongly unstable mode next to nearly dead ones) stalls at
-    // round-off above TOL: a change below STALL_TOL that has not shrunk in STALL_ITERS
-    // iterations is that floor, and the iterate is the solution to round-off.
-    const STALL_TOL: f64 = 1e-9;
-    const STALL_ITERS: usize = 1000;
     let mut p = q.clone();
-    let (mut best, mut best_at) = (f64::INFINITY, 0);
     for it in 1..=MAX_ITERS {
         let Some((next, _)) = riccati_step(a, b, q, r, &p) else {
             break;
@@ -81,11 +75,7 @@ pub fn solve_dare(
         if !change.is_finite() {
             break;
         }
-        if change < best {
-            (best, best_at) = (change, it);
-        }
-        let stalled = change <= STALL_TOL * scale && it - best_at >= STALL_ITERS;
-        if change <= TOL * scale || stalled {
+        if change <= TOL * scale {
             let (again, k) = riccati_step(a, b, q, r, &p)
                 .ok_or(AmblerError::SingularMatrix { equation: "Riccati equation", matrix: "R + B^T P B" })?;
             return Ok(RiccatiSolution { residual: (&again - &p).amax(), p, k, iterations: it });
