@@ -203,4 +203,3 @@ fn the_default_gait_is_found_from_the_rigid_one() {
     assert_eq!(names.len(), 12);
     assert!(names.iter().all(|n| !n.is_empty()));
 }
-
