@@ -231,6 +231,11 @@ impl HybridModel<12> for McGeer3dRoll {
     fn energy(&self, _mode: usize, x: &[f64; 12]) -> f64 {
         self.total_energy(x)
     }
+    /// The dampers' power, `-c_roll (beta_C'^2 + beta_F'^2)`, so that the energy they take
+    /// enters the stride's balance.
+    fn actuator_power(&self, _mode: usize, x: &[f64; 12]) -> Option<f64> {
+        (self.springs.c > 0.0).then(|| -self.springs.c * (x[10] * x[10] + x[11] * x[11]))
+    }
 }
 
 impl Walker<12> for McGeer3dRoll {
