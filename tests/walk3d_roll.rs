@@ -203,3 +203,31 @@ fn the_default_gait_is_found_from_the_rigid_one() {
     assert_eq!(names.len(), 12);
     assert!(names.iter().all(|n| !n.is_empty()));
 }
+
+/// McGeer (1991), end of Sec. 3: "one could stabilise the cycle by varying the equilibrium
+/// positions of the roll springs". Step-to-step LQR on the swing spring's equilibrium alone
+/// (as the step width it aims the foot at) puts all eleven closed-loop multipliers inside the
+/// unit circle, and a walk from a rolled start comes back to the gait, where the passive gait's
+/// largest multiplier is 9.6.
+#[test]
+fn lqr_on_the_step_width_stabilises_the_gait() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ambler"))
+        .args(["control", "mcgeer-3d-roll", "--input", "step_width", "--lqr", "--steps", "12"])
+        .args(["--perturb", "phi=1e-5", "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let closed = v["design"]["closed_loop_eigenvalues"].as_array().unwrap();
+    assert_eq!(closed.len(), 12);
+    let rho = closed.iter().map(|z| z[0].as_f64().unwrap().hypot(z[1].as_f64().unwrap())).fold(0.0, f64::max);
+    assert!(rho < 0.5, "closed-loop spectral radius {rho}");
+    let steps = v["steps"].as_array().unwrap();
+    assert_eq!(steps.len(), 12);
+    let err: Vec<f64> = steps.iter().map(|s| s["state_error"].as_f64().unwrap()).collect();
+    assert!((err[0] - 1e-5).abs() < 1e-12, "{err:?}");
+    // the unstable passive gait would multiply the error by about 9.6 a step
+    assert!(err.iter().all(|e| *e < 1e-2), "{err:?}");
+    assert!(err[11] < 0.2 * err[0], "{err:?}");
+    assert!(steps.iter().all(|s| !s["saturated"].as_bool().unwrap()));
+}
