@@ -231,3 +231,25 @@ fn lqr_on_the_step_width_stabilises_the_gait() {
     assert!(err[11] < 0.2 * err[0], "{err:?}");
     assert!(steps.iter().all(|s| !s["saturated"].as_bool().unwrap()));
 }
+
+/// The 3-D figure the animation draws is the tree's: its swing foot is the one heel strike
+/// looks for, and seen from the side it is the side view's figure.
+#[test]
+fn the_3d_pose_is_the_trees() {
+    let w = lateral_walker(0.0);
+    let x = lateral_start(&w);
+    let (joints, links) = w.pose_3d(&x).unwrap();
+    let (side, side_links) = w.pose(&x);
+    assert_eq!(links, side_links);
+    for (j, s) in joints.iter().zip(&side) {
+        assert_eq!(j.name, s.name);
+        assert_eq!([j.at[0], j.at[1]], s.at);
+    }
+    assert_eq!(joints[3].at, w.swing_foot(&x));
+    assert!(joints[3].at[1].abs() < 1e-12, "the start has the swing foot on the slope");
+    // the axle is w_hip long, and the legs one leg length
+    let len = |a: [f64; 3], b: [f64; 3]| sub(a, b).iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!((len(joints[2].at, joints[1].at) - 0.15).abs() < 1e-12);
+    assert!((len(joints[1].at, joints[0].at) - 1.0).abs() < 1e-12);
+    assert!((len(joints[3].at, joints[2].at) - 1.0).abs() < 1e-12);
+}

@@ -33,7 +33,7 @@ pub mod tree;
 
 use super::mcgeer3d::{self, GUARDS, Geometry, MIN_SPLIT, length, real};
 use super::params::{ParamSpec, Params};
-use super::walker::{Joint, SCALED, Units, Walker, walker_from_params};
+use super::walker::{Joint, Pose3, SCALED, Units, Walker, walker_from_params};
 use crate::error::{AmblerError, Result};
 use crate::hybrid::{Guard, HybridModel};
 use crate::mech::multibody::{Data, Model, forward_kinematics};
@@ -306,6 +306,18 @@ impl Walker<12> for McGeer3dRoll {
             Joint { name: "swing foot", at: [p.swing_foot[0], p.swing_foot[1]] },
         ];
         (pts, &[(0, 1), (1, 2), (2, 3)])
+    }
+    /// The side view's joints in 3-D, from the tree's kinematics (`tree::points`): the axle's
+    /// ends roll with the stance hip's spring, the swing foot with both springs.
+    fn pose_3d(&self, x: &[f64; 12]) -> Option<Pose3> {
+        let p = self.points(x);
+        let pts = vec![
+            Joint { name: "stance foot", at: [0.0; 3] },
+            Joint { name: "stance hip", at: p.stance_hip },
+            Joint { name: "swing hip", at: p.swing_hip },
+            Joint { name: "swing foot", at: p.swing_foot },
+        ];
+        Some((pts, &[(0, 1), (1, 2), (2, 3)]))
     }
     fn complete_on_section(&self, x: &mut [f64; 12], given: &[bool; 12]) {
         if !given[3] {
