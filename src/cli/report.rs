@@ -218,6 +218,16 @@ fn slope_sweep_section<const N: usize, W: Walker<N>>(w: &W, options: Options) ->
         return None;
     }
     let (from, to) = (0.25 * slope, (2.1 * slope).min(1.5));
+    if !w.report_slope_sweep() {
+        return Some(Section::new(
+            "Slope sweep",
+            format!(
+                "<p>Not followed here: a gait search of {} takes seconds, so the continuation would take                  many minutes. Run <code>ambler sweep {} --param slope --from {from} --to {to}</code>.</p>",
+                html_escape(w.name()),
+                html_escape(w.name())
+            ),
+        ));
+    }
     let sweep =
         |end: f64| continue_gaits(w, &ContinuationOptions::new("slope", slope, end, Scale::Linear, options));
     let cont = joined(sweep(from).ok()?, sweep(to).ok()?);

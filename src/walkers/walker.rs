@@ -80,6 +80,12 @@ pub trait Walker<const N: usize>: HybridModel<N> + Clone + Send {
     fn pose_3d(&self, _x: &[f64; N]) -> Option<Pose3> {
         None
     }
+    /// Whether `ambler report` follows the gaits in the slope (a continuation of some hundred
+    /// Newton solves with the stride's Jacobian); `false` for a walker whose stride is so dear
+    /// that the sweep would take many minutes, for which the report names the `sweep` command.
+    fn report_slope_sweep(&self) -> bool {
+        true
+    }
     /// Work done by impulses applied at the transition, from the pre-impact state: a toe-off
     /// push-off just before the heel-strike collision, a kick just after it; 0 for a passive
     /// walker. The collision loss is what the transition takes out beyond this.

@@ -319,6 +319,11 @@ impl Walker<12> for McGeer3dRoll {
         ];
         Some((pts, &[(0, 1), (1, 2), (2, 3)]))
     }
+    /// A stride on the general core takes about 12 ms and a gait search 12 s, so the report's
+    /// slope continuation would take many minutes.
+    fn report_slope_sweep(&self) -> bool {
+        false
+    }
     fn complete_on_section(&self, x: &mut [f64; 12], given: &[bool; 12]) {
         if !given[3] {
             x[3] = 0.0;
