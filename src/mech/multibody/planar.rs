@@ -500,7 +500,7 @@ fn constraint_rows(
 /// coordinates `f` (a tree still, each free coordinate's parent its nearest free ancestor),
 /// `M_ff q_f'' = tau_f - b_f + J_f^T l` is solved with `J_f q_f'' = -J' v`, and each lock's
 /// multiplier is the force that holds its coordinate, `l_k = (M q'' + C v + g - tau - J^T l)_k`.
-/// `M_ff = L^T L` is factored from the leaves in ([`super::tree_factor`]), so `W = L^-T J_f^T`
+/// `M_ff = L^T L` is factored from the leaves in (`tree_factor.rs`), so `W = L^-T J_f^T`
 /// keeps each contact row on its body's path, `J M^-1 J^T = W^T W` sums over the paths' common
 /// part, and `M^-1 J^T l = L^-1 (W l)`.
 pub fn planar_constrained_dynamics<'a>(
