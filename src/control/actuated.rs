@@ -275,6 +275,12 @@ impl<W: ForceInput<N> + ImpulseInput<N>, A: Actuator<W, N>, const N: usize> Walk
     fn pose(&self, x: &[f64; N]) -> (Vec<Joint>, &'static [(usize, usize)]) {
         self.base.pose(x)
     }
+    fn pose_3d(&self, x: &[f64; N]) -> Option<crate::walkers::Pose3> {
+        self.base.pose_3d(x)
+    }
+    fn report_slope_sweep(&self) -> bool {
+        self.base.report_slope_sweep()
+    }
     /// The work of the actuators' impulses (and the base's own).
     fn impulse_work(&self, pre: &[f64; N]) -> f64 {
         self.impulse_work_with(pre, &Impulses::none())

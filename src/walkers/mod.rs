@@ -44,7 +44,7 @@ pub use simplest_pumped::SimplestPumped;
 pub use slip_run::SlipRunner;
 pub use slip_walk::SlipWalker;
 pub use spring_leg::SpringLeg;
-pub use walker::{Joint, SCALED, SI, Units, Walker};
+pub use walker::{Joint, Pose3, SCALED, SI, Units, Walker};
 pub use walker_file::{HipLaw, Validity, WalkerFile};
 
 use crate::error::{AmblerError, Result};
