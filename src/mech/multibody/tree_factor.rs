@@ -63,27 +63,27 @@ pub fn ltl_factor(
 pub fn ltl_solve_transposed_on_path(l: &[f64], b: &mut [f64], n: usize, parent: &[usize], tip: usize) {
     let mut k = tip;
     while k != NONE {
-        let x = b[k] / l[k * n + k];
-        b[k] = x;
-        let mut i = parent[k];
-        while i != NONE {
-            b[i] -= l[k * n + i] * x;
-            i = parent[i];
-        }
+        solve_transposed_at(l, b, n, parent, k);
         k = parent[k];
+    }
+}
+
+/// One column of `L^-T`: `b_k /= L_kk`, then `b_i -= L_ki b_k` up the path from `k`.
+#[inline(always)]
+fn solve_transposed_at(l: &[f64], b: &mut [f64], n: usize, parent: &[usize], k: usize) {
+    let x = b[k] / l[k * n + k];
+    b[k] = x;
+    let mut i = parent[k];
+    while i != NONE {
+        b[i] -= l[k * n + i] * x;
+        i = parent[i];
     }
 }
 
 /// Overwrite `b` with `L^-T b`.
 pub fn ltl_solve_transposed(l: &[f64], b: &mut [f64], n: usize, parent: &[usize]) {
     for k in (0..n).rev() {
-        let x = b[k] / l[k * n + k];
-        b[k] = x;
-        let mut i = parent[k];
-        while i != NONE {
-            b[i] -= l[k * n + i] * x;
-            i = parent[i];
-        }
+        solve_transposed_at(l, b, n, parent, k);
     }
 }
 
